@@ -1,0 +1,9 @@
+# Benchmarks (Google Benchmark). Registered with CTest under the label
+# `benchmark`, which tools/test.sh excludes; run them with
+# `ctest -L benchmark` or the binaries directly.
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE aimbot_tools benchmark::benchmark)
+target_compile_definitions(bench_sim PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+aimbot_warnings(bench_sim)
+add_test(NAME benchmark.sim COMMAND bench_sim)
+set_tests_properties(benchmark.sim PROPERTIES LABELS benchmark)

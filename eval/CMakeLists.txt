@@ -1,0 +1,13 @@
+# eval: trajectory metrics, pass/fail criteria, metrics.json and the HTML/PNG
+# report. The only place ground truth meets estimates.
+add_library(aimbot_eval
+  src/trajectory_metrics.cpp
+  src/metrics_report.cpp
+  src/report.cpp
+)
+target_include_directories(aimbot_eval PUBLIC include)
+target_link_libraries(aimbot_eval
+  PUBLIC aimbot_io
+  PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+)
+aimbot_warnings(aimbot_eval)

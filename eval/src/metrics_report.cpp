@@ -1,0 +1,108 @@
+// Metrics, criteria and metrics.json (see metrics_report.hpp).
+#include "aimbot/eval/metrics_report.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "aimbot/hal/error.hpp"
+
+namespace aimbot::eval {
+namespace {
+
+// JSON has no NaN/inf; null says "no value" unambiguously.
+nlohmann::ordered_json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+// PATH.tmp then rename, so a reader never sees a half-written file.
+void write_file_atomic(const std::string& path, const std::string& bytes) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw input_error(path, "", std::string("cannot write: ") + std::strerror(errno));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) throw input_error(path, "", "write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw input_error(path, "", "cannot rename temporary file: " + ec.message());
+}
+
+}  // namespace
+
+bool MetricsReport::passed() const {
+  return std::all_of(criteria.begin(), criteria.end(), [](const Criterion& c) { return c.passed; });
+}
+
+void MetricsReport::set(const std::string& name, double value) {
+  for (auto& [n, v] : metrics) {
+    if (n == name) {
+      v = value;
+      return;
+    }
+  }
+  metrics.emplace_back(name, value);
+}
+
+std::optional<double> MetricsReport::get(const std::string& name) const {
+  for (const auto& [n, v] : metrics)
+    if (n == name) return v;
+  return std::nullopt;
+}
+
+bool is_valid_op(std::string_view op) {
+  return op == "<" || op == "<=" || op == ">" || op == ">=" || op == "==" || op == "!=";
+}
+
+bool compare(double value, std::string_view op, double threshold) {
+  AIMBOT_CHECK(is_valid_op(op), "unknown comparison op '" + std::string(op) + "'");
+  // IEEE "NaN != x" is true; a missing or undefined metric must never pass.
+  if (std::isnan(value) || std::isnan(threshold)) return false;
+  if (op == "<") return value < threshold;
+  if (op == "<=") return value <= threshold;
+  if (op == ">") return value > threshold;
+  if (op == ">=") return value >= threshold;
+  if (op == "==") return value == threshold;
+  return value != threshold;
+}
+
+void evaluate_criteria(MetricsReport& report, const std::string& source_file) {
+  const std::string& source = source_file.empty() ? report.scenario : source_file;
+  for (std::size_t i = 0; i < report.criteria.size(); ++i) {
+    Criterion& c = report.criteria[i];
+    if (!is_valid_op(c.op))
+      throw input_error(source, "criteria[" + std::to_string(i) + "] (" + c.metric + ")",
+                        "unknown op '" + c.op + "' (expected < <= > >= == !=)");
+    c.value = report.get(c.metric).value_or(std::numeric_limits<double>::quiet_NaN());
+    c.passed = compare(c.value, c.op, c.threshold);
+  }
+}
+
+void write_metrics_json(const MetricsReport& report, const std::string& path) {
+  nlohmann::ordered_json j;
+  j["scenario"] = report.scenario;
+  j["passed"] = report.passed();
+  nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : report.metrics) metrics[name] = number_or_null(value);
+  j["metrics"] = std::move(metrics);
+  nlohmann::ordered_json criteria = nlohmann::ordered_json::array();
+  for (const Criterion& c : report.criteria) {
+    criteria.push_back({{"metric", c.metric},
+                        {"op", c.op},
+                        {"threshold", number_or_null(c.threshold)},
+                        {"value", number_or_null(c.value)},
+                        {"passed", c.passed}});
+  }
+  j["criteria"] = std::move(criteria);
+  write_file_atomic(path, j.dump(2) + "\n");
+}
+
+}  // namespace aimbot::eval

@@ -1,0 +1,61 @@
+// Role interfaces the stack talks to. Each backend (sim, replay, real)
+// implements them; the stack never knows which one it has.
+//
+// Contract shared by all: calls are made from one thread; `latest()`-style
+// reads return the newest reading and a flag telling whether it is new since
+// the last read, so a consumer running slower than a sensor drops readings
+// instead of queueing them. Readers never block.
+#pragma once
+
+#include <optional>
+
+#include "aimbot/hal/types.hpp"
+
+namespace aimbot::hal {
+
+class Clock {
+ public:
+  virtual ~Clock() = default;
+  // Seconds since the run began (simulated time in the simulator).
+  virtual Stamp now() const = 0;
+};
+
+class DriveBase {
+ public:
+  virtual ~DriveBase() = default;
+  // Body twist command; the backend clamps it to the robot's limits and
+  // holds it until the next command.
+  virtual void command(const Twist2& twist) = 0;
+  virtual WheelTicks ticks() const = 0;
+};
+
+class LaserScanner {
+ public:
+  virtual ~LaserScanner() = default;
+  // The newest scan, or nullopt when none arrived since the last call.
+  virtual std::optional<LaserScan> take_scan() = 0;
+};
+
+class RgbdCamera {
+ public:
+  virtual ~RgbdCamera() = default;
+  virtual CameraIntrinsics intrinsics() const = 0;
+  // The newest frame, or nullopt when none arrived since the last call.
+  virtual std::optional<RgbdFrame> take_frame() = 0;
+};
+
+class Imu {
+ public:
+  virtual ~Imu() = default;
+  virtual std::optional<ImuSample> take_sample() = 0;
+};
+
+class PanTilt {
+ public:
+  virtual ~PanTilt() = default;
+  // Angles are clamped to the joint limits of the robot description.
+  virtual void command(double pan_rad, double tilt_rad) = 0;
+  virtual PanTiltState state() const = 0;
+};
+
+}  // namespace aimbot::hal

@@ -1,0 +1,99 @@
+#include "aimbot/hal/robot_description.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "aimbot/hal/error.hpp"
+
+namespace aimbot::hal {
+namespace {
+
+Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  return T;
+}
+
+urdf::JointConstSharedPtr need_joint(const urdf::ModelInterface& model, const std::string& file,
+                                     const std::string& name) {
+  auto joint = model.getJoint(name);
+  if (!joint) throw input_error(file, "joint " + name, "missing");
+  return joint;
+}
+
+const urdf::Cylinder* first_cylinder(const urdf::ModelInterface& model, const std::string& file,
+                                     const std::string& link_name, urdf::Pose* origin) {
+  auto link = model.getLink(link_name);
+  if (!link) throw input_error(file, "link " + link_name, "missing");
+  if (!link->collision || !link->collision->geometry ||
+      link->collision->geometry->type != urdf::Geometry::CYLINDER)
+    throw input_error(file, "link " + link_name, "needs a <collision> cylinder");
+  if (origin) *origin = link->collision->origin;
+  return static_cast<const urdf::Cylinder*>(link->collision->geometry.get());
+}
+
+}  // namespace
+
+Eigen::Isometry3d RobotDescription::T_base_camera(double pan_rad, double tilt_rad) const {
+  const Eigen::Isometry3d pan(Eigen::AngleAxisd(pan_rad, Eigen::Vector3d::UnitZ()));
+  const Eigen::Isometry3d tilt(Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitY()));
+  return T_base_ptu * T_ptu_pan * pan * T_pan_tilt * tilt * T_camlink_optical;
+}
+
+Eigen::Isometry3d RobotDescription::T_footprint_laser() const {
+  Eigen::Isometry3d T = T_base_laser;
+  T.translation().z() += base_link_height_m;
+  return T;
+}
+
+RobotDescription load_robot_description(const std::string& urdf_path) {
+  std::ifstream in(urdf_path);
+  if (!in) throw input_error(urdf_path, "", "cannot open URDF file");
+  std::stringstream text;
+  text << in.rdbuf();
+  // urdfdom logs its parse errors to the console; we report our own line.
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  if (!model) throw input_error(urdf_path, "", "not a valid URDF robot");
+
+  RobotDescription d;
+  d.source_path = urdf_path;
+  d.base_link_height_m = need_joint(*model, urdf_path, "base_footprint_joint")->parent_to_joint_origin_transform.position.z;
+
+  const auto left = need_joint(*model, urdf_path, "left_wheel_joint");
+  const auto right = need_joint(*model, urdf_path, "right_wheel_joint");
+  d.track_m = left->parent_to_joint_origin_transform.position.y - right->parent_to_joint_origin_transform.position.y;
+  if (!(d.track_m > 0.0)) throw input_error(urdf_path, "joint left_wheel_joint", "left wheel must be at +y of the right wheel");
+  d.wheel_radius_m = first_cylinder(*model, urdf_path, "left_wheel", nullptr)->radius;
+  if (!(d.wheel_radius_m > 0.0)) throw input_error(urdf_path, "link left_wheel", "wheel radius must be positive");
+
+  urdf::Pose body_origin;
+  const urdf::Cylinder* body = first_cylinder(*model, urdf_path, "base_link", &body_origin);
+  d.body_radius_m = body->radius;
+  d.body_height_m = body->length;
+  d.body_center_z_m = d.base_link_height_m + body_origin.position.z;
+
+  d.T_base_laser = to_eigen(need_joint(*model, urdf_path, "laser_joint")->parent_to_joint_origin_transform);
+  d.T_base_ptu = to_eigen(need_joint(*model, urdf_path, "ptu_joint")->parent_to_joint_origin_transform);
+  const auto pan = need_joint(*model, urdf_path, "ptu_pan");
+  const auto tilt = need_joint(*model, urdf_path, "ptu_tilt");
+  for (const auto& j : {pan, tilt}) {
+    if (j->type != urdf::Joint::REVOLUTE || !j->limits)
+      throw input_error(urdf_path, "joint " + j->name, "must be revolute with <limit>");
+  }
+  d.T_ptu_pan = to_eigen(pan->parent_to_joint_origin_transform);
+  d.T_pan_tilt = to_eigen(tilt->parent_to_joint_origin_transform);
+  d.T_camlink_optical = to_eigen(need_joint(*model, urdf_path, "camera_optical_joint")->parent_to_joint_origin_transform);
+  d.pan_min_rad = pan->limits->lower;
+  d.pan_max_rad = pan->limits->upper;
+  d.tilt_min_rad = tilt->limits->lower;
+  d.tilt_max_rad = tilt->limits->upper;
+  d.ptu_speed_radps = std::min(pan->limits->velocity, tilt->limits->velocity);
+  if (!(d.ptu_speed_radps > 0.0)) throw input_error(urdf_path, "joint ptu_pan", "limit velocity must be positive");
+  return d;
+}
+
+}  // namespace aimbot::hal

@@ -1,0 +1,119 @@
+// TUM trajectory reading and writing (see tum.hpp).
+#include "aimbot/io/tum.hpp"
+
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string_view>
+
+#include "aimbot/hal/error.hpp"
+
+namespace aimbot::io {
+namespace {
+
+constexpr std::array<const char*, 8> kColumns = {"timestamp", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
+
+bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r'; }
+
+// Splits on runs of separators; returns the number of fields found (may be
+// more than 8, in which case only the first 8 are stored).
+int split_fields(const std::string& line, std::array<std::string_view, 8>& out) {
+  int n = 0;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && is_separator(line[i])) ++i;
+    if (i >= line.size()) break;
+    const std::size_t start = i;
+    while (i < line.size() && !is_separator(line[i])) ++i;
+    if (n < 8) out[n] = std::string_view(line).substr(start, i - start);
+    ++n;
+  }
+  return n;
+}
+
+// Same atomic scheme as map_io.cpp: PATH.tmp then rename.
+void write_file_atomic(const std::string& path, const std::string& bytes) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw input_error(path, "", std::string("cannot write: ") + std::strerror(errno));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) throw input_error(path, "", "write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw input_error(path, "", "cannot rename temporary file: " + ec.message());
+}
+
+}  // namespace
+
+std::vector<hal::StampedPose> read_tum(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw input_error(path, "", std::string("cannot open: ") + std::strerror(errno));
+  std::vector<hal::StampedPose> poses;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const std::string where = "line " + std::to_string(line_no);
+
+    std::array<std::string_view, 8> fields;
+    const int n = split_fields(line, fields);
+    if (n != 8)
+      throw input_error(path, where, "expected 8 columns (timestamp tx ty tz qx qy qz qw), got " + std::to_string(n));
+    std::array<double, 8> v{};
+    for (int k = 0; k < 8; ++k) {
+      const std::string_view f = fields[k];
+      auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v[k]);
+      if (ec != std::errc() || end != f.data() + f.size())
+        throw input_error(path, where, std::string(kColumns[k]) + " is not a number: '" + std::string(f) + "'");
+      // from_chars accepts "nan"/"inf"; a trajectory with them is corrupt.
+      if (!std::isfinite(v[k])) throw input_error(path, where, std::string(kColumns[k]) + " is not finite");
+    }
+    Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+    const double norm = q.norm();
+    if (std::abs(norm - 1.0) > 0.05)
+      throw input_error(path, where, "quaternion norm " + std::to_string(norm) + " is not 1 (columns swapped?)");
+    q.normalize();
+
+    hal::StampedPose p;
+    p.stamp = v[0];
+    p.T = Eigen::Isometry3d::Identity();
+    p.T.linear() = q.toRotationMatrix();
+    p.T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    poses.push_back(p);
+  }
+  if (in.bad()) throw input_error(path, "line " + std::to_string(line_no + 1), "read error");
+  return poses;
+}
+
+void write_tum(const std::string& path, const std::vector<hal::StampedPose>& poses) {
+  std::string text = "# timestamp tx ty tz qx qy qz qw\n";
+  text.reserve(text.size() + poses.size() * 96);
+  char buf[256];
+  for (const hal::StampedPose& p : poses) {
+    const Eigen::Quaterniond q(p.T.rotation());
+    const Eigen::Vector3d t = p.T.translation();
+    std::snprintf(buf, sizeof buf, "%.6f %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", p.stamp, t.x(), t.y(), t.z(), q.x(),
+                  q.y(), q.z(), q.w());
+    text += buf;
+  }
+  write_file_atomic(path, text);
+}
+
+hal::StampedPose pose2_to_stamped(double stamp, const hal::Pose2& pose) {
+  hal::StampedPose p;
+  p.stamp = stamp;
+  p.T = Eigen::Translation3d(pose.x_m, pose.y_m, 0.0) * Eigen::AngleAxisd(pose.yaw_rad, Eigen::Vector3d::UnitZ());
+  return p;
+}
+
+}  // namespace aimbot::io

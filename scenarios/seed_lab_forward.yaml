@@ -1,0 +1,18 @@
+# Colour-ICP paper, drive 2: forward translation of 1.5 m with 60 frames,
+# toward the east wall (1.9 m away at the end, inside the 4 m depth range).
+name: seed_lab_forward
+description: Forward 1.5 m toward the east wall, one frame every 2.54 cm (60 frames).
+world: ../worlds/seed_lab.sdf
+seed: 1
+duration_s: 60
+start: {x_m: 4.5, y_m: 3.0, yaw_deg: 0}
+drive:
+  speed_mps: 0.15
+  waypoints: [[6.05, 3.0]]
+  reach_radius_m: 0.02
+sensors:
+  camera: {capture_every_m: 0.0254, max_frames: 60, save_frames: true}
+criteria:
+  - {metric: camera_frames, op: "==", threshold: 60}
+  - {metric: collisions, op: "==", threshold: 0}
+  - {metric: path_length_m, op: ">=", threshold: 1.5}

@@ -1,0 +1,23 @@
+# sim: the simulator implementing the HAL. The only module that includes
+# Embree, Bullet or libsdformat (each inside one adapter .cpp).
+add_library(aimbot_sim
+  src/world_sdf.cpp
+  src/mesh.cpp
+  src/scene.cpp
+  src/raycaster.cpp
+  src/rng.cpp
+  src/lidar.cpp
+  src/rgbd.cpp
+  src/imu.cpp
+  src/physics.cpp
+  src/simulator.cpp
+  src/groundtruth.cpp
+  src/world_generator.cpp
+)
+target_include_directories(aimbot_sim PUBLIC include)
+target_include_directories(aimbot_sim SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+target_link_libraries(aimbot_sim
+  PUBLIC aimbot_hal Eigen3::Eigen
+  PRIVATE embree sdformat12::sdformat12 tinyobjloader::tinyobjloader ${BULLET_LIBRARIES}
+          opencv_core opencv_imgproc opencv_imgcodecs)
+aimbot_warnings(aimbot_sim)

@@ -1,0 +1,82 @@
+// Rigid-body dynamics of the base (Bullet): a planar rigid body moved by its
+// two wheels, colliding with the world's collision shapes and with moving
+// obstacles. The Bullet types stay in physics.cpp.
+//
+// Wheel model: the motors turn the wheels at the commanded speeds (these are
+// what the encoders count); the ground moves the body by the wheel speeds
+// times (1 + slip) with slip a Gauss-Markov process per wheel, and by a
+// systematic error (right wheel radius scale, track scale) as in Borenstein's
+// UMBmark model of misaligned/unequal wheels. Against a wall the body stops
+// and the wheels keep turning (they slip), as on the real robot.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "aimbot/hal/robot_description.hpp"
+#include "aimbot/hal/types.hpp"
+#include "aimbot/sim/rng.hpp"
+#include "aimbot/sim/scene.hpp"
+#include "aimbot/sim/world.hpp"
+
+namespace aimbot::sim {
+
+struct DriveConfig {
+  double max_linear_mps = 0.6;
+  double max_angular_radps = 1.2;
+  double max_linear_accel_mps2 = 1.0;
+  double max_angular_accel_radps2 = 3.0;
+  double slip_std = 0.01;           // stationary std of the per-wheel slip fraction
+  double slip_tau_s = 1.0;          // its correlation time
+  double right_wheel_radius_scale = 1.0;  // true / nominal
+  double track_scale = 1.0;               // true / nominal
+  int encoder_counts_per_rev = 4000;
+};
+
+// An obstacle that walks along waypoints (ping-pong) at a constant speed.
+struct MovingObstacle {
+  ObstacleShape shape;
+  std::vector<Eigen::Vector2d> waypoints_m;
+  double speed_mps = 0.5;
+};
+
+// Where a moving obstacle is at time t (pure function of t, so sensors and
+// physics agree without sharing state).
+Eigen::Vector2d obstacle_position(const MovingObstacle& obstacle, double t_s);
+
+class BaseDynamics {
+ public:
+  BaseDynamics(const World& world, const hal::RobotDescription& robot, const DriveConfig& drive,
+               const hal::Pose2& start, const std::vector<MovingObstacle>& obstacles);
+  ~BaseDynamics();
+  BaseDynamics(const BaseDynamics&) = delete;
+  BaseDynamics& operator=(const BaseDynamics&) = delete;
+
+  // Advances by dt with the wheels turning at the given speeds (rad/s);
+  // obstacles move to their positions at `t_end_s`.
+  void step(double dt_s, double t_end_s, double left_wheel_radps, double right_wheel_radps, Rng& rng);
+
+  hal::Pose2 pose() const;
+  // Body-frame twist (vx, vy, wz) over the last step, from the body's motion.
+  Eigen::Vector3d body_velocity() const { return body_velocity_; }
+  int collision_count() const { return collisions_; }
+  bool in_contact() const { return in_contact_; }
+  double contact_time_s() const { return contact_time_s_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  hal::RobotDescription robot_;
+  DriveConfig drive_;
+  std::vector<MovingObstacle> obstacles_;
+  double slip_left_ = 0.0, slip_right_ = 0.0;
+  Eigen::Vector3d body_velocity_ = Eigen::Vector3d::Zero();
+  int collisions_ = 0;
+  bool in_contact_ = false;
+  double contact_time_s_ = 0.0;
+  double last_contact_s_ = -1e9;
+};
+
+}  // namespace aimbot::sim

@@ -1,0 +1,111 @@
+// The simulator: one explicit state advanced in fixed physics steps, with
+// every sensor firing on whole multiples of the step (so timing never
+// drifts), and HAL views the stack talks to. One seed per run: the same seed
+// gives bit-identical readings.
+//
+// Ground truth (true_pose, camera pose, colour gains) is for evaluation code
+// only; the stack receives nothing but the HAL views.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "aimbot/hal/interfaces.hpp"
+#include "aimbot/hal/robot_description.hpp"
+#include "aimbot/sim/physics.hpp"
+#include "aimbot/sim/scene.hpp"
+#include "aimbot/sim/sensors.hpp"
+#include "aimbot/sim/world.hpp"
+
+namespace aimbot::sim {
+
+struct SimConfig {
+  std::uint64_t seed = 1;
+  double physics_rate_hz = 500.0;
+  double camera_rate_hz = 0.0;  // 0: frames only on trigger_camera()
+  LidarConfig lidar;
+  CameraConfig camera;
+  ImuConfig imu;
+  DriveConfig drive;
+};
+
+class Simulator {
+ public:
+  Simulator(const World& world, const hal::RobotDescription& robot, const SimConfig& config, const hal::Pose2& start,
+            const std::vector<MovingObstacle>& obstacles = {});
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  // One physics step of 1/physics_rate_hz; sensors due at the new time fire.
+  void step();
+  // Steps until time() >= t_s.
+  void run_until(double t_s);
+  double time() const { return static_cast<double>(step_index_) * dt_s_; }
+  std::int64_t step_index() const { return step_index_; }
+  double dt_s() const { return dt_s_; }
+
+  // Renders a camera frame at the current state (delivered via camera()).
+  void trigger_camera();
+
+  hal::Clock& clock();
+  hal::DriveBase& drive_base();
+  hal::LaserScanner& laser();
+  hal::RgbdCamera& camera();
+  hal::Imu& imu();
+  hal::PanTilt& pan_tilt();
+
+  // --- ground truth, evaluation only ---
+  hal::Pose2 true_pose() const { return base_.pose(); }
+  Eigen::Isometry3d true_T_world_base() const;  // base_footprint
+  Eigen::Isometry3d true_T_world_camera() const;  // optical frame, now
+  int collisions() const { return base_.collision_count(); }
+  double contact_time_s() const { return base_.contact_time_s(); }
+  double true_distance_m() const { return distance_m_; }
+  const ColourGains& last_colour_gains() const { return last_gains_; }
+  std::size_t scans_taken() const { return scans_taken_; }
+  std::size_t frames_taken() const { return frames_taken_; }
+  const Scene& scene() const { return scene_; }
+  const hal::RobotDescription& robot() const { return robot_; }
+
+  struct Views;  // HAL adapters (defined in simulator.cpp)
+
+ private:
+  friend struct Views;
+  void update_obstacles_in_scene();
+  void fire_sensors();
+
+  World world_;
+  hal::RobotDescription robot_;
+  SimConfig config_;
+  std::vector<MovingObstacle> obstacles_;
+  Scene scene_;
+  BaseDynamics base_;
+  LidarModel lidar_;
+  RgbdModel rgbd_;
+  Rng rng_physics_, rng_lidar_, rng_camera_, rng_imu_;
+  ImuModel imu_model_;
+  double dt_s_;
+  std::int64_t step_index_ = 0;
+  std::int64_t lidar_period_steps_, imu_period_steps_, camera_period_steps_;
+
+  // Actuator state.
+  hal::Twist2 command_;
+  double v_actual_ = 0.0, w_actual_ = 0.0;  // after acceleration limits
+  double left_wheel_rad_ = 0.0, right_wheel_rad_ = 0.0;
+  double pan_rad_ = 0.0, tilt_rad_ = 0.0, pan_target_ = 0.0, tilt_target_ = 0.0;
+  Eigen::Vector3d last_body_velocity_ = Eigen::Vector3d::Zero();
+  double distance_m_ = 0.0;
+
+  // Newest readings not yet taken.
+  std::optional<hal::LaserScan> scan_;
+  std::optional<hal::RgbdFrame> frame_;
+  std::optional<hal::ImuSample> imu_sample_;
+  ColourGains last_gains_;
+  std::size_t scans_taken_ = 0, frames_taken_ = 0;
+  std::unique_ptr<Views> views_;
+};
+
+}  // namespace aimbot::sim

@@ -1,0 +1,135 @@
+// SDF adapter: the only file that includes libsdformat. It turns an SDF world
+// into our own World value and checks what the rest of sim/ relies on.
+#include <filesystem>
+
+#include <sdf/sdf.hh>
+
+#include "aimbot/hal/error.hpp"
+#include "aimbot/sim/world.hpp"
+
+namespace aimbot::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+Eigen::Isometry3d to_eigen(const ignition::math::Pose3d& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(p.Pos().X(), p.Pos().Y(), p.Pos().Z());
+  const auto& q = p.Rot();
+  T.linear() = Eigen::Quaterniond(q.W(), q.X(), q.Y(), q.Z()).normalized().toRotationMatrix();
+  return T;
+}
+
+std::string resolve(const fs::path& base_dir, const std::string& uri) {
+  std::string rel = uri;
+  if (rel.rfind("file://", 0) == 0) rel = rel.substr(7);
+  fs::path p(rel);
+  if (p.is_relative()) p = base_dir / p;
+  return fs::weakly_canonical(p).string();
+}
+
+void need_positive(double v, const std::string& file, const std::string& where, const char* what) {
+  if (!(v > 0.0) || !std::isfinite(v)) throw input_error(file, where, std::string(what) + " must be positive");
+}
+
+// Fills the geometry part of a Shape; throws on what we do not support.
+void read_geometry(const sdf::Geometry* geom, const fs::path& dir, const std::string& file, Shape& s) {
+  if (!geom) throw input_error(file, s.name, "has no <geometry>");
+  switch (geom->Type()) {
+    case sdf::GeometryType::BOX: {
+      const auto size = geom->BoxShape()->Size();
+      s.kind = ShapeKind::kBox;
+      s.box_size_m = Eigen::Vector3d(size.X(), size.Y(), size.Z());
+      for (int i = 0; i < 3; ++i) need_positive(s.box_size_m[i], file, s.name + "/geometry/box/size", "every size");
+      return;
+    }
+    case sdf::GeometryType::CYLINDER: {
+      s.kind = ShapeKind::kCylinder;
+      s.cylinder_radius_m = geom->CylinderShape()->Radius();
+      s.cylinder_length_m = geom->CylinderShape()->Length();
+      need_positive(s.cylinder_radius_m, file, s.name + "/geometry/cylinder/radius", "radius");
+      need_positive(s.cylinder_length_m, file, s.name + "/geometry/cylinder/length", "length");
+      return;
+    }
+    case sdf::GeometryType::MESH: {
+      s.kind = ShapeKind::kMesh;
+      s.mesh_path = resolve(dir, geom->MeshShape()->Uri());
+      const auto sc = geom->MeshShape()->Scale();
+      s.mesh_scale = Eigen::Vector3d(sc.X(), sc.Y(), sc.Z());
+      if (!fs::is_regular_file(s.mesh_path))
+        throw input_error(file, s.name + "/geometry/mesh/uri", "mesh file not found: " + s.mesh_path);
+      return;
+    }
+    default:
+      throw input_error(file, s.name + "/geometry", "unsupported geometry (use box, cylinder or mesh)");
+  }
+}
+
+Material read_material(const sdf::Material* m, const fs::path& dir, const std::string& file, const std::string& where) {
+  Material out;
+  if (!m) return out;
+  const auto d = m->Diffuse();
+  out.diffuse_rgb = Eigen::Vector3f(d.R(), d.G(), d.B()).cwiseMax(0.0f).cwiseMin(1.0f);
+  if (const sdf::Pbr* pbr = m->PbrMaterial()) {
+    if (const sdf::PbrWorkflow* wf = pbr->Workflow(sdf::PbrWorkflowType::METAL)) {
+      if (!wf->AlbedoMap().empty()) {
+        out.texture_path = resolve(dir, wf->AlbedoMap());
+        if (!fs::is_regular_file(out.texture_path))
+          throw input_error(file, where + "/material/pbr/metal/albedo_map", "texture not found: " + out.texture_path);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+World load_world(const std::string& sdf_path) {
+  if (!fs::is_regular_file(sdf_path)) throw input_error(sdf_path, "", "world file not found");
+  sdf::Root root;
+  const sdf::Errors errors = root.Load(sdf_path);
+  if (!errors.empty()) {
+    std::string msg = errors.front().Message();
+    for (char& c : msg) if (c == '\n') c = ' ';
+    const auto line = errors.front().LineNumber();
+    throw input_error(sdf_path, line ? "line " + std::to_string(*line) : "", msg);
+  }
+  if (root.WorldCount() != 1) throw input_error(sdf_path, "", "must contain exactly one <world>");
+  const sdf::World* w = root.WorldByIndex(0);
+  const fs::path dir = fs::path(sdf_path).parent_path();
+
+  World world;
+  world.name = w->Name();
+  world.source_path = sdf_path;
+  for (uint64_t mi = 0; mi < w->ModelCount(); ++mi) {
+    const sdf::Model* model = w->ModelByIndex(mi);
+    if (model->ModelCount() > 0) throw input_error(sdf_path, "model " + model->Name(), "nested models are not supported");
+    const Eigen::Isometry3d T_world_model = to_eigen(model->RawPose());
+    for (uint64_t li = 0; li < model->LinkCount(); ++li) {
+      const sdf::Link* link = model->LinkByIndex(li);
+      const Eigen::Isometry3d T_world_link = T_world_model * to_eigen(link->RawPose());
+      const std::string prefix = model->Name() + "/" + link->Name() + "/";
+      for (uint64_t vi = 0; vi < link->VisualCount(); ++vi) {
+        const sdf::Visual* v = link->VisualByIndex(vi);
+        Shape s;
+        s.name = prefix + v->Name();
+        s.T_world_shape = T_world_link * to_eigen(v->RawPose());
+        read_geometry(v->Geom(), dir, sdf_path, s);
+        s.material = read_material(v->Material(), dir, sdf_path, s.name);
+        world.visuals.push_back(std::move(s));
+      }
+      for (uint64_t ci = 0; ci < link->CollisionCount(); ++ci) {
+        const sdf::Collision* c = link->CollisionByIndex(ci);
+        Shape s;
+        s.name = prefix + c->Name();
+        s.T_world_shape = T_world_link * to_eigen(c->RawPose());
+        read_geometry(c->Geom(), dir, sdf_path, s);
+        world.collisions.push_back(std::move(s));
+      }
+    }
+  }
+  if (world.visuals.empty()) throw input_error(sdf_path, "world " + world.name, "has no visuals");
+  return world;
+}
+
+}  // namespace aimbot::sim

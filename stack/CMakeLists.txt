@@ -1,0 +1,4 @@
+# stack: SLAM, localization, navigation, coverage, reconstruction. Speaks HAL
+# types only; must never include sim/ or link aimbot_sim (checked by the
+# test `layering.stack_does_not_use_sim`).
+add_subdirectory(odometry)

@@ -1,0 +1,46 @@
+# Unit and integration tests (GoogleTest), scenario tests and layering checks.
+include(GoogleTest)
+
+function(aimbot_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    AIMBOT_DATA_DIR_DEFAULT="${AIMBOT_DATA_DIR}")
+  aimbot_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+aimbot_test(test_io test_map_io.cpp test_tum.cpp)
+target_link_libraries(test_io PRIVATE aimbot_io)
+
+aimbot_test(test_eval test_trajectory_metrics.cpp test_metrics_report.cpp)
+target_link_libraries(test_eval PRIVATE aimbot_eval nlohmann_json::nlohmann_json)
+
+aimbot_test(test_sim
+  test_raycast.cpp
+  test_sensors.cpp
+  test_physics.cpp
+  test_world_loading.cpp
+  test_world_generator.cpp
+)
+target_link_libraries(test_sim PRIVATE aimbot_sim aimbot_io aimbot_stack_odometry)
+
+aimbot_test(test_tools test_scenarios.cpp test_cli.cpp)
+target_link_libraries(test_tools PRIVATE aimbot_tools)
+target_compile_definitions(test_tools PRIVATE AIMBOT_EXE="$<TARGET_FILE:aimbot>")
+add_dependencies(test_tools aimbot)
+
+# Layering: stack/ never includes sim/ headers nor links aimbot_sim.
+add_test(NAME layering.stack_does_not_use_sim
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBINARY_DIR=${CMAKE_BINARY_DIR}
+          -P ${CMAKE_SOURCE_DIR}/tests/check_layering.cmake)
+
+# Every shipped scenario is a test: `aimbot run` must exit 0.
+file(GLOB AIMBOT_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
+foreach(scenario ${AIMBOT_SCENARIOS})
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME scenario.${name}
+    COMMAND aimbot run ${scenario} --out ${CMAKE_BINARY_DIR}/scenario_runs/${name})
+  set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 900 LABELS scenario)
+endforeach()

@@ -1,0 +1,72 @@
+// The `aimbot` command on bad input: one line on stderr naming the file and
+// key, exit status 2, no crash; and `sense` writes every reading.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "test_util.hpp"
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string err;
+};
+
+Result run(const std::string& args, const std::string& dir) {
+  const std::string err_file = dir + "/stderr.txt";
+  const std::string cmd = std::string(AIMBOT_EXE) + " " + args + " > " + dir + "/stdout.txt 2> " + err_file;
+  const int rc = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  FILE* f = std::fopen(err_file.c_str(), "r");
+  char buf[4096];
+  while (f && std::fgets(buf, sizeof buf, f)) r.err += buf;
+  if (f) std::fclose(f);
+  return r;
+}
+
+void expect_one_line_error(const Result& r, std::initializer_list<std::string> needles) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
+  for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << "'" << n << "' not in: " << r.err;
+}
+
+TEST(Cli, BadInputExitsTwoWithOneLine) {
+  const std::string dir = aimbot::test::temp_dir("cli");
+  aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
+  expect_one_line_error(run("run " + dir + "/nothere.yaml --out " + dir + "/o", dir), {"nothere.yaml", "not found"});
+  aimbot::test::write_file(dir + "/typo.yaml", "world: room.sdf\nstart: {x_m: 1, y_m: 1}\ndrive: {sped_mps: 1}\n");
+  expect_one_line_error(run("run " + dir + "/typo.yaml --out " + dir + "/o", dir), {"typo.yaml", "drive.sped_mps", "unknown key"});
+  aimbot::test::write_file(dir + "/noworld.yaml", "world: gone.sdf\nstart: {x_m: 1, y_m: 1}\n");
+  expect_one_line_error(run("run " + dir + "/noworld.yaml --out " + dir + "/o", dir), {"gone.sdf"});
+  aimbot::test::write_file(dir + "/bad.sdf", "<sdf version='1.8'><world name='w'><model name='m'><link name='l'>"
+                                             "<visual name='v'><geometry><box><size>1 1</size></box></geometry></visual>");
+  expect_one_line_error(run("sense " + dir + "/bad.sdf --pose 1 1 0 --out " + dir + "/s", dir), {"bad.sdf"});
+  expect_one_line_error(run("sense " + dir + "/room.sdf --pose 1 x 0 --out " + dir + "/s", dir), {"--pose", "not a number"});
+  expect_one_line_error(run("run", dir), {"run takes one"});
+  expect_one_line_error(run("fly", dir), {"unknown command"});
+  EXPECT_EQ(run("fly", dir).err.find("usage"), std::string::npos) << "usage belongs after the one line";
+}
+
+TEST(Cli, SenseWritesEveryReading) {
+  const std::string dir = aimbot::test::temp_dir("sense");
+  aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
+  const Result r = run("sense " + dir + "/room.sdf --pose 3 3 45 --tilt 20 --out " + dir + "/out", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"scan.csv", "scan.png", "depth.png", "colour.png", "cloud.pcd", "imu.txt"})
+    EXPECT_GT(std::filesystem::file_size(dir + "/out/" + f), 100u) << f;
+}
+
+TEST(Cli, WorldExportAndGenerate) {
+  const std::string dir = aimbot::test::temp_dir("world");
+  ASSERT_EQ(run("world generate --seed 3 --out " + dir + "/gen.sdf", dir).status, 0);
+  const Result r = run("world export " + dir + "/gen.sdf --out " + dir + "/gt --spacing 0.05", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"map.yaml", "map.pgm", "surface.ply"}) EXPECT_TRUE(std::filesystem::exists(dir + "/gt/" + f)) << f;
+}
+
+}  // namespace

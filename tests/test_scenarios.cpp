@@ -1,0 +1,103 @@
+// Scenario loading and running: determinism, unknown keys, out-of-range values.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "aimbot/hal/error.hpp"
+#include "run_scenario.hpp"
+#include "scenario.hpp"
+#include "test_util.hpp"
+
+namespace aimbot::tools {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// A 12 s drive in the test room with every sensor on.
+std::string small_scenario(const std::string& dir, const std::string& extra = "") {
+  test::write_file(dir + "/room.sdf", test::sdf_world(test::room_models()));
+  return test::write_file(dir + "/s.yaml",
+      "name: tiny\nworld: room.sdf\nseed: 7\nduration_s: 12\nstart: {x_m: 2, y_m: 2, yaw_deg: 0}\n"
+      "drive:\n  speed_mps: 0.5\n  waypoints: [[5, 2], [5, 5]]\n"
+      "sensors:\n  camera: {rate_hz: 1, width_px: 160, height_px: 120}\n" + extra +
+      "criteria:\n  - {metric: collisions, op: '==', threshold: 0}\n");
+}
+
+template <typename F>
+std::string input_error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, SameSeedGivesBitIdenticalLogsAndAnotherSeedDoesNot) {
+  const std::string dir = test::temp_dir("s");
+  const Scenario sc = load_scenario(small_scenario(dir));
+  auto run = [&](const std::string& out, std::optional<std::uint64_t> seed) {
+    RunOptions o;
+    o.out_dir = dir + "/" + out;
+    o.seed = seed;
+    const auto report = run_scenario(sc, o);
+    EXPECT_TRUE(report.passed());
+    return std::make_pair(slurp(o.out_dir + "/groundtruth.tum") + slurp(o.out_dir + "/odometry.tum"),
+                          *report.get("sensor_digest_lo") + 4294967296.0 * *report.get("sensor_digest_hi"));
+  };
+  const auto a = run("a", std::nullopt), b = run("b", std::nullopt), c = run("c", 8);
+  EXPECT_GT(a.first.size(), 1000u);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_NE(a.first, c.first);
+  EXPECT_NE(a.second, c.second);
+  for (const char* f : {"metrics.json", "report.html", "trajectories.png", "groundtruth_map.yaml", "groundtruth_map.pgm"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/a/" + f)) << f;
+}
+
+TEST(Scenario, UnknownKeysAreRejectedWithTheirPath) {
+  const std::string dir = test::temp_dir("s");
+  const std::string top = small_scenario(dir, "colour_mode: fancy\n");
+  EXPECT_NE(input_error_of([&] { load_scenario(top); }).find("colour_mode: unknown key"), std::string::npos);
+  const std::string nested = small_scenario(dir, "base: {slipstd: 0.1}\n");
+  const std::string msg = input_error_of([&] { load_scenario(nested); });
+  EXPECT_NE(msg.find("s.yaml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("base.slipstd"), std::string::npos) << msg;
+}
+
+TEST(Scenario, OutOfRangeAndMalformedValuesNameTheKey) {
+  const std::string dir = test::temp_dir("s");
+  struct Case { std::string extra, needle; };
+  for (const Case& c : std::vector<Case>{
+           {"base: {slip_std: 3}\n", "base.slip_std"},
+           {"sensors:\n  lidar: {rate_hz: -1}\n", "sensors.lidar.rate_hz"},
+           {"physics_rate_hz: fast\n", "physics_rate_hz"},
+           {"obstacles:\n  - {radius_m: 0.2}\n", "obstacles[0].waypoints"},
+       }) {
+    // Later keys with the same name override earlier ones in YAML maps, so
+    // write a fresh file per case.
+    const std::string msg = input_error_of([&] { load_scenario(small_scenario(dir, c.extra)); });
+    EXPECT_NE(msg.find(c.needle), std::string::npos) << c.extra << " -> '" << msg << "'";
+  }
+  test::write_file(dir + "/bad.yaml", "name: x\nworld: [unclosed\n");
+  EXPECT_NE(input_error_of([&] { load_scenario(dir + "/bad.yaml"); }).find("bad.yaml: line"), std::string::npos);
+  test::write_file(dir + "/op.yaml", "world: room.sdf\nstart: {x_m: 1, y_m: 1}\ncriteria:\n  - {metric: a, op: '~', threshold: 1}\n");
+  EXPECT_NE(input_error_of([&] { load_scenario(dir + "/op.yaml"); }).find("criteria[0].op"), std::string::npos);
+}
+
+TEST(Scenario, ShippedScenariosLoad) {
+  for (const auto& e : std::filesystem::directory_iterator(std::string(AIMBOT_SOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();
+  }
+}
+
+}  // namespace
+}  // namespace aimbot::tools

@@ -1,0 +1,18 @@
+# The `aimbot` command. Its pieces are a library so tests can drive them.
+add_library(aimbot_tools
+  src/checked_yaml.cpp
+  src/scenario.cpp
+  src/run_scenario.cpp
+  src/frame_io.cpp
+  src/commands.cpp
+)
+target_include_directories(aimbot_tools PUBLIC src)
+target_compile_definitions(aimbot_tools PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(aimbot_tools
+  PUBLIC aimbot_sim aimbot_eval aimbot_io aimbot_stack_odometry yaml-cpp
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+aimbot_warnings(aimbot_tools)
+
+add_executable(aimbot src/main.cpp)
+target_link_libraries(aimbot PRIVATE aimbot_tools)
+aimbot_warnings(aimbot)

@@ -1,0 +1,154 @@
+#include "checked_yaml.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "aimbot/hal/error.hpp"
+
+namespace aimbot::tools {
+namespace {
+
+std::string line_of(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  return m.line >= 0 ? " (line " + std::to_string(m.line + 1) + ")" : "";
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+CheckedYaml CheckedYaml::load_file(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw input_error(path, "", "file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw input_error(path, "line " + std::to_string(e.mark.line + 1), e.msg);
+  }
+  if (!root.IsMap()) throw input_error(path, "", "top level must be a mapping of keys");
+  return CheckedYaml(path, root, "");
+}
+
+CheckedYaml::CheckedYaml(std::string file, YAML::Node node, std::string path)
+    : file_(std::move(file)), node_(std::move(node)), path_(std::move(path)),
+      used_(std::make_shared<std::set<std::string>>()), children_(std::make_shared<std::vector<CheckedYaml>>()) {}
+
+std::string CheckedYaml::where(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+bool CheckedYaml::has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+
+YAML::Node CheckedYaml::get(const std::string& key) const {
+  used_->insert(key);
+  return node_[key];
+}
+
+CheckedYaml CheckedYaml::child(const std::string& key) const {
+  const YAML::Node found = get(key);
+  // A missing key reads as an empty mapping (all defaults). yaml-cpp's
+  // "zombie" node for a missing key must not be assigned to, so make a new one.
+  const bool missing = !found.IsDefined() || found.IsNull();
+  if (!missing && !found.IsMap()) throw input_error(file_, where(key) + line_of(found), "must be a mapping");
+  CheckedYaml c(file_, missing ? YAML::Node(YAML::NodeType::Map) : found, where(key));
+  children_->push_back(c);
+  return c;
+}
+
+std::vector<CheckedYaml> CheckedYaml::child_list(const std::string& key) const {
+  std::vector<CheckedYaml> out;
+  const YAML::Node n = get(key);
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) throw input_error(file_, where(key) + line_of(n), "must be a list");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsMap()) throw input_error(file_, where(key) + "[" + std::to_string(i) + "]" + line_of(n[i]), "must be a mapping");
+    CheckedYaml c(file_, n[i], where(key) + "[" + std::to_string(i) + "]");
+    children_->push_back(c);
+    out.push_back(c);
+  }
+  return out;
+}
+
+double CheckedYaml::number(const std::string& key, double fallback, double min, double max) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return fallback;
+  }
+  return number(key, min, max);
+}
+
+double CheckedYaml::number(const std::string& key, double min, double max) const {
+  const YAML::Node n = get(key);
+  if (!n.IsDefined() || n.IsNull()) throw input_error(file_, where(key), "missing required number");
+  double v = 0.0;
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a scalar");
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw input_error(file_, where(key) + line_of(n), "must be a number");
+  }
+  if (!std::isfinite(v) || v < min || v > max)
+    throw input_error(file_, where(key) + line_of(n), "value " + fmt(v) + " out of range [" + fmt(min) + ", " + fmt(max) + "]");
+  return v;
+}
+
+int CheckedYaml::integer(const std::string& key, int fallback, int min, int max) const {
+  const double v = number(key, fallback, min, max);
+  if (v != std::floor(v)) throw input_error(file_, where(key), "must be a whole number");
+  return static_cast<int>(v);
+}
+
+bool CheckedYaml::boolean(const std::string& key, bool fallback) const {
+  const YAML::Node n = get(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw input_error(file_, where(key) + line_of(n), "must be true or false");
+  }
+}
+
+std::string CheckedYaml::string(const std::string& key, const std::string& fallback) const {
+  const YAML::Node n = get(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  if (!n.IsScalar()) throw input_error(file_, where(key) + line_of(n), "must be a string");
+  return n.as<std::string>();
+}
+
+std::string CheckedYaml::string(const std::string& key) const {
+  if (!has(key)) throw input_error(file_, where(key), "missing required key");
+  return string(key, "");
+}
+
+std::vector<std::pair<double, double>> CheckedYaml::points(const std::string& key) const {
+  const YAML::Node n = get(key);
+  std::vector<std::pair<double, double>> out;
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) throw input_error(file_, where(key) + line_of(n), "must be a list of [x, y]");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node p = n[i];
+    const std::string at = where(key) + "[" + std::to_string(i) + "]" + line_of(p);
+    if (!p.IsSequence() || p.size() != 2) throw input_error(file_, at, "must be [x, y]");
+    try {
+      const double x = p[0].as<double>(), y = p[1].as<double>();
+      if (!std::isfinite(x) || !std::isfinite(y)) throw input_error(file_, at, "must be finite");
+      out.emplace_back(x, y);
+    } catch (const YAML::Exception&) {
+      throw input_error(file_, at, "must be two numbers");
+    }
+  }
+  return out;
+}
+
+void CheckedYaml::reject_unknown_keys() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!used_->count(key)) throw input_error(file_, where(key) + line_of(kv.first), "unknown key");
+  }
+  for (const CheckedYaml& c : *children_) c.reject_unknown_keys();
+}
+
+}  // namespace aimbot::tools

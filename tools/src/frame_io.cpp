@@ -1,0 +1,112 @@
+#include "frame_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "aimbot/hal/error.hpp"
+
+namespace aimbot::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_png_atomic(const cv::Mat& img, const std::string& path) {
+  const std::string tmp = path + ".tmp.png";
+  if (!cv::imwrite(tmp, img)) throw input_error(path, "", "cannot write PNG");
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+void write_depth_png(const hal::RgbdFrame& f, const std::string& path) {
+  cv::Mat img(f.intrinsics.height_px, f.intrinsics.width_px, CV_16UC1);
+  for (int i = 0; i < img.rows * img.cols; ++i)
+    img.at<std::uint16_t>(i) = static_cast<std::uint16_t>(std::min(65535.0f, std::round(f.depth_m[static_cast<std::size_t>(i)] * 1000.0f)));
+  write_png_atomic(img, path);
+}
+
+void write_colour_png(const hal::RgbdFrame& f, const std::string& path) {
+  cv::Mat rgb(f.intrinsics.height_px, f.intrinsics.width_px, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  write_png_atomic(bgr, path);
+}
+
+void write_scan_csv(const hal::LaserScan& s, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw input_error(path, "", "cannot write file");
+    out << "# stamp " << s.stamp << " angle_min_rad " << s.angle_min_rad << " angle_increment_rad "
+        << s.angle_increment_rad << " range_min_m " << s.range_min_m << " range_max_m " << s.range_max_m << "\n";
+    out << "index,angle_rad,range_m,intensity\n";
+    for (std::size_t i = 0; i < s.ranges_m.size(); ++i)
+      out << i << "," << s.angle_min_rad + static_cast<float>(i) * s.angle_increment_rad << "," << s.ranges_m[i] << ","
+          << s.intensities[i] << "\n";
+  }
+  fs::rename(tmp, path);
+}
+
+void write_scan_png(const hal::LaserScan& s, const std::string& path) {
+  const int size = 800;
+  const double px_per_m = size / (2.0 * std::min(10.0, static_cast<double>(s.range_max_m)));
+  cv::Mat img(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
+  const cv::Point c(size / 2, size / 2);
+  for (int r = 1; r <= 10; ++r) cv::circle(img, c, static_cast<int>(r * px_per_m), cv::Scalar(225, 225, 225), 1, cv::LINE_AA);
+  for (std::size_t i = 0; i < s.ranges_m.size(); ++i) {
+    const float r = s.ranges_m[i];
+    if (!std::isfinite(r)) continue;
+    const double a = s.angle_min_rad + static_cast<double>(i) * s.angle_increment_rad;
+    // Laser x forward = image up, y left = image left.
+    const cv::Point p(c.x - static_cast<int>(r * std::sin(a) * px_per_m), c.y - static_cast<int>(r * std::cos(a) * px_per_m));
+    cv::circle(img, p, 2, cv::Scalar(40, 40, 200), cv::FILLED, cv::LINE_AA);
+  }
+  cv::drawMarker(img, c, cv::Scalar(0, 140, 0), cv::MARKER_TRIANGLE_UP, 14, 2);
+  cv::putText(img, "scan (1 m rings, forward = up)", cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  write_png_atomic(img, path);
+}
+
+void write_frame_pcd(const hal::RgbdFrame& f, const Eigen::Isometry3d& T_world_camera, const std::string& path) {
+  struct Point { float x, y, z; std::uint32_t rgb; };
+  std::vector<Point> pts;
+  const auto& k = f.intrinsics;
+  for (int v = 0; v < k.height_px; ++v)
+    for (int u = 0; u < k.width_px; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * k.width_px + u;
+      const float z = f.depth_m[i];
+      if (!(z > 0.0f)) continue;
+      const std::uint32_t rgb = (std::uint32_t{f.rgb[3 * i]} << 16) | (std::uint32_t{f.rgb[3 * i + 1]} << 8) | f.rgb[3 * i + 2];
+      pts.push_back({static_cast<float>((u - k.cx_px) / k.fx_px * z), static_cast<float>((v - k.cy_px) / k.fy_px * z), z, rgb});
+    }
+  const Eigen::Quaterniond q(T_world_camera.linear());
+  const Eigen::Vector3d t = T_world_camera.translation();
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw input_error(path, "", "cannot write file");
+    out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\n"
+        << "WIDTH " << pts.size() << "\nHEIGHT 1\n";
+    char vp[256];
+    std::snprintf(vp, sizeof vp, "VIEWPOINT %.9g %.9g %.9g %.12g %.12g %.12g %.12g\n", t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z());
+    out << vp << "POINTS " << pts.size() << "\nDATA binary\n";
+    out.write(reinterpret_cast<const char*>(pts.data()), static_cast<std::streamsize>(pts.size() * sizeof(Point)));
+    if (!out) throw input_error(path, "", "write failed");
+  }
+  fs::rename(tmp, path);
+}
+
+void FrameWriter::write(const hal::RgbdFrame& f) {
+  if (!enabled_) return;
+  fs::create_directories(dir_);
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d", count_++);
+  write_depth_png(f, dir_ + "/" + name + "_depth.png");
+  write_colour_png(f, dir_ + "/" + name + "_colour.png");
+}
+
+}  // namespace aimbot::tools

@@ -1,0 +1,169 @@
+// The `aimbot` command. Exit status: 0 success (a run whose criteria all
+// passed), 1 a run that failed a criterion, 2 bad input (one line on stderr
+// naming the file and key), 3 an internal error.
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "aimbot/hal/error.hpp"
+#include "aimbot/io/map_io.hpp"
+#include "aimbot/sim/groundtruth.hpp"
+#include "aimbot/sim/world_generator.hpp"
+#include "commands.hpp"
+#include "run_scenario.hpp"
+
+namespace {
+
+using aimbot::InputError;
+namespace fs = std::filesystem;
+
+const char* kUsage =
+    "usage:\n"
+    "  aimbot run SCENARIO.yaml --out DIR [--seed N]\n"
+    "  aimbot sense WORLD.sdf --pose X Y YAW_DEG --out DIR [--pan DEG] [--tilt DEG] [--seed N]\n"
+    "  aimbot world export WORLD.sdf --out DIR [--resolution M] [--spacing M]\n"
+    "  aimbot world generate --seed N --out FILE.sdf\n";
+
+struct Args {
+  std::vector<std::string> positional;
+  std::vector<std::pair<std::string, std::vector<std::string>>> flags;
+
+  const std::vector<std::string>* flag(const std::string& name) const {
+    for (const auto& f : flags) if (f.first == name) return &f.second;
+    return nullptr;
+  }
+  std::string need(const std::string& name) const {
+    const auto* v = flag(name);
+    if (!v || v->empty()) throw InputError("command line: missing " + name);
+    return v->front();
+  }
+  double number(const std::string& name, double fallback) const {
+    const auto* v = flag(name);
+    if (!v) return fallback;
+    return parse((*v)[0], name);
+  }
+  static double parse(const std::string& s, const std::string& name) {
+    try {
+      std::size_t used = 0;
+      const double x = std::stod(s, &used);
+      if (used != s.size() || !std::isfinite(x)) throw std::invalid_argument(s);
+      return x;
+    } catch (const std::exception&) {
+      throw InputError("command line: " + name + ": not a number: '" + s + "'");
+    }
+  }
+};
+
+// Flags take a fixed number of values; anything else is positional.
+Args parse_args(int argc, char** argv, int first, const std::vector<std::pair<std::string, int>>& known) {
+  Args a;
+  for (int i = first; i < argc; ++i) {
+    const std::string s = argv[i];
+    if (s.rfind("--", 0) == 0) {
+      auto it = std::find_if(known.begin(), known.end(), [&](const auto& k) { return k.first == s; });
+      if (it == known.end()) throw InputError("command line: unknown option " + s);
+      std::vector<std::string> values;
+      for (int k = 0; k < it->second; ++k) {
+        if (i + 1 >= argc) throw InputError("command line: " + s + " needs " + std::to_string(it->second) + " value(s)");
+        values.push_back(argv[++i]);
+      }
+      a.flags.emplace_back(s, values);
+    } else {
+      a.positional.push_back(s);
+    }
+  }
+  return a;
+}
+
+std::uint64_t parse_seed(const Args& a) {
+  const double s = a.number("--seed", 1);
+  if (s < 0 || s != std::floor(s) || s > 9.0e15) throw InputError("command line: --seed must be a whole number >= 0");
+  return static_cast<std::uint64_t>(s);
+}
+
+int cmd_run(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}});
+  if (a.positional.size() != 1) throw InputError("command line: run takes one SCENARIO.yaml");
+  const aimbot::tools::Scenario sc = aimbot::tools::load_scenario(a.positional[0]);
+  aimbot::tools::RunOptions opt;
+  opt.out_dir = a.need("--out");
+  if (a.flag("--seed")) opt.seed = parse_seed(a);
+  opt.quiet = a.flag("--quiet") != nullptr;
+  const auto report = aimbot::tools::run_scenario(sc, opt);
+  std::printf("scenario %s: %s\n", sc.name.c_str(), report.passed() ? "PASSED" : "FAILED");
+  for (const auto& [k, v] : report.metrics) std::printf("  %-24s %.6g\n", k.c_str(), v);
+  for (const auto& c : report.criteria)
+    std::printf("  [%s] %s %s %g (value %g)\n", c.passed ? "pass" : "FAIL", c.metric.c_str(), c.op.c_str(), c.threshold, c.value);
+  std::printf("report: %s\n", (fs::path(opt.out_dir) / "report.html").string().c_str());
+  return report.passed() ? 0 : 1;
+}
+
+int cmd_sense(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {{"--pose", 3}, {"--out", 1}, {"--pan", 1}, {"--tilt", 1}, {"--seed", 1}});
+  if (a.positional.size() != 1) throw InputError("command line: sense takes one WORLD.sdf");
+  const auto* pose = a.flag("--pose");
+  if (!pose) throw InputError("command line: missing --pose X Y YAW_DEG");
+  aimbot::tools::SenseOptions o;
+  o.world_path = a.positional[0];
+  o.out_dir = a.need("--out");
+  o.x_m = Args::parse((*pose)[0], "--pose");
+  o.y_m = Args::parse((*pose)[1], "--pose");
+  o.yaw_deg = Args::parse((*pose)[2], "--pose");
+  o.pan_deg = a.number("--pan", 0.0);
+  o.tilt_deg = a.number("--tilt", 0.0);
+  o.seed = parse_seed(a);
+  aimbot::tools::sense(o);
+  return 0;
+}
+
+int cmd_world(int argc, char** argv) {
+  if (argc < 3) throw InputError("command line: world needs 'export' or 'generate'");
+  const std::string sub = argv[2];
+  if (sub == "export") {
+    const Args a = parse_args(argc, argv, 3, {{"--out", 1}, {"--resolution", 1}, {"--spacing", 1}});
+    if (a.positional.size() != 1) throw InputError("command line: world export takes one WORLD.sdf");
+    const double res = a.number("--resolution", 0.05), spacing = a.number("--spacing", 0.02);
+    if (!(res >= 0.005 && res <= 1.0)) throw InputError("command line: --resolution must be in [0.005, 1] m");
+    if (!(spacing >= 0.002 && spacing <= 1.0)) throw InputError("command line: --spacing must be in [0.002, 1] m");
+    aimbot::tools::export_world(a.positional[0], a.need("--out"), res, spacing);
+    return 0;
+  }
+  if (sub == "generate") {
+    const Args a = parse_args(argc, argv, 3, {{"--out", 1}, {"--seed", 1}});
+    const std::string out = a.need("--out");
+    const std::string sdf = aimbot::sim::generate_world_sdf(aimbot::sim::WorldGeneratorParams{}, parse_seed(a));
+    std::ofstream f(out);
+    if (!f) throw InputError(out + ": cannot write file");
+    f << sdf;
+    std::printf("wrote %s\n", out.c_str());
+    return 0;
+  }
+  throw InputError("command line: unknown world subcommand '" + sub + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string cmd = argv[1];
+  try {
+    if (cmd == "run") return cmd_run(argc, argv);
+    if (cmd == "sense") return cmd_sense(argc, argv);
+    if (cmd == "world") return cmd_world(argc, argv);
+    std::fprintf(stderr, "aimbot: unknown command '%s'\n%s", cmd.c_str(), kUsage);
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "aimbot: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aimbot: internal error: %s\n", e.what());
+    return 3;
+  }
+}

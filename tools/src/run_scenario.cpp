@@ -1,0 +1,144 @@
+#include "run_scenario.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "aimbot/eval/report.hpp"
+#include "aimbot/eval/trajectory_metrics.hpp"
+#include "aimbot/hal/error.hpp"
+#include "aimbot/io/map_io.hpp"
+#include "aimbot/io/tum.hpp"
+#include "aimbot/sim/groundtruth.hpp"
+#include "aimbot/stack/wheel_odometry.hpp"
+#include "frame_io.hpp"
+#include "sensor_digest.hpp"
+
+namespace aimbot::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Turn toward the waypoint, then drive with a heading correction; slows down
+// near the goal so the reach radius is not overshot.
+hal::Twist2 follow(const hal::Pose2& pose, const Eigen::Vector2d& goal, const DriveScript& d) {
+  const Eigen::Vector2d to = goal - Eigen::Vector2d(pose.x_m, pose.y_m);
+  const double heading_error = std::remainder(std::atan2(to.y(), to.x()) - pose.yaw_rad, 2.0 * M_PI);
+  const double w_max = d.yaw_rate_dps * M_PI / 180.0;
+  hal::Twist2 t;
+  t.angular_radps = std::clamp(2.0 * heading_error, -w_max, w_max);
+  if (std::abs(heading_error) < 0.5) t.linear_mps = std::min(d.speed_mps, 0.8 * to.norm() + 0.05) * std::cos(heading_error);
+  return t;
+}
+
+hal::StampedPose stamped(double t, const Eigen::Isometry3d& T) { return hal::StampedPose{t, T}; }
+
+}  // namespace
+
+eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  fs::create_directories(opt.out_dir);
+  sim::SimConfig config = sc.sim;
+  if (opt.seed) config.seed = *opt.seed;
+
+  const sim::World world = sim::load_world(sc.world_path);
+  const hal::RobotDescription robot = hal::load_robot_description(sc.robot_path);
+  sim::Simulator simulator(world, robot, config, sc.start, sc.obstacles);
+
+  stack::WheelOdometry odometry({robot.wheel_radius_m, robot.track_m, config.drive.encoder_counts_per_rev});
+  const double deg = M_PI / 180.0;
+  simulator.pan_tilt().command(sc.capture.pan_deg * deg, sc.capture.tilt_deg * deg);
+
+  std::vector<hal::StampedPose> truth, odom, camera_truth;
+  SensorDigest digest;
+  FrameWriter frames(opt.out_dir + "/frames", sc.capture.save_frames);
+  std::size_t waypoint = 0;
+  int loop = 0;
+  bool done = sc.drive.waypoints_m.empty();
+  double next_capture_m = 0.0;
+  int captured = 0;
+  // Ground truth and odometry are logged at 10 Hz (every 1/10 s of steps).
+  const std::int64_t log_every = std::max<std::int64_t>(1, std::llround(0.1 / simulator.dt_s()));
+
+  auto log_poses = [&] {
+    truth.push_back(stamped(simulator.time(), simulator.true_T_world_base()));
+    const hal::Pose2 o = odometry.update(simulator.drive_base().ticks());
+    odom.push_back(io::pose2_to_stamped(simulator.time(), o));
+  };
+  log_poses();
+  while (simulator.time() < sc.duration_s) {
+    const hal::Pose2 pose = simulator.true_pose();
+    if (!done) {
+      const Eigen::Vector2d goal = sc.drive.waypoints_m[waypoint];
+      if ((goal - Eigen::Vector2d(pose.x_m, pose.y_m)).norm() < sc.drive.reach_radius_m) {
+        if (++waypoint == sc.drive.waypoints_m.size()) {
+          waypoint = 0;
+          done = ++loop >= sc.drive.loops;
+        }
+      }
+    }
+    simulator.drive_base().command(done ? hal::Twist2{} : follow(pose, sc.drive.waypoints_m[waypoint], sc.drive));
+    if (done && simulator.time() > 0.0) break;
+
+    if (sc.capture.every_m > 0.0 && simulator.true_distance_m() >= next_capture_m &&
+        (sc.capture.max_frames == 0 || captured < sc.capture.max_frames) && !simulator.pan_tilt().state().moving) {
+      simulator.trigger_camera();
+      camera_truth.push_back(stamped(simulator.time(), simulator.true_T_world_camera()));
+      next_capture_m += sc.capture.every_m;
+      ++captured;
+    }
+    simulator.step();
+    digest.add(simulator.drive_base().ticks());
+    if (auto scan = simulator.laser().take_scan()) digest.add(*scan);
+    if (auto imu = simulator.imu().take_sample()) digest.add(*imu);
+    if (auto frame = simulator.camera().take_frame()) {
+      digest.add(*frame);
+      frames.write(*frame);
+    }
+    if (simulator.step_index() % log_every == 0) log_poses();
+  }
+  log_poses();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  io::write_tum(opt.out_dir + "/groundtruth.tum", truth);
+  io::write_tum(opt.out_dir + "/odometry.tum", odom);
+  if (!camera_truth.empty()) io::write_tum(opt.out_dir + "/camera_groundtruth.tum", camera_truth);
+
+  eval::MetricsReport report;
+  report.scenario = sc.name;
+  const auto matched = eval::associate(truth, odom, 1e-6);
+  const eval::DriftResult drift = eval::drift_percent(matched);
+  report.set("path_length_m", eval::path_length_m(truth));
+  report.set("collisions", simulator.collisions());
+  report.set("contact_time_s", simulator.contact_time_s());
+  report.set("odometry_drift_pct", drift.percent);
+  report.set("odometry_final_error_m", drift.final_error_m);
+  report.set("odometry_ate_se2_m", eval::ate_se2(matched).rmse_m);
+  report.set("drive_completed", done ? 1.0 : 0.0);
+  report.set("sim_time_s", simulator.time());
+  report.set("wall_time_s", wall_s);
+  report.set("real_time_factor", simulator.time() / std::max(wall_s, 1e-9));
+  report.set("lidar_scans", static_cast<double>(simulator.scans_taken()));
+  report.set("camera_frames", static_cast<double>(simulator.frames_taken()));
+  // The digest as two exact 32-bit halves (JSON numbers are doubles).
+  report.set("sensor_digest_hi", static_cast<double>(digest.value() >> 32));
+  report.set("sensor_digest_lo", static_cast<double>(digest.value() & 0xFFFFFFFFu));
+  for (const CriterionSpec& c : sc.criteria) report.criteria.push_back({c.metric, c.op, c.threshold, 0.0, false});
+  eval::evaluate_criteria(report, sc.path);
+
+  // Report: ground-truth map with both trajectories. Odometry lives in the
+  // odom frame; the drawing puts it at the start pose to overlay the truth.
+  const hal::OccupancyGrid grid = sim::occupancy_slice(simulator.scene(), robot.T_footprint_laser().translation().z(), 0.05);
+  io::write_map(grid, opt.out_dir + "/groundtruth_map.yaml");
+  const Eigen::Isometry3d T_world_odom = truth.front().T;
+  eval::render_map_png(grid,
+                       {{"ground truth", truth, {20, 140, 40}},
+                        {"wheel odometry", eval::transform(T_world_odom, odom), {210, 40, 40}}},
+                       opt.out_dir + "/trajectories.png");
+  eval::write_metrics_json(report, opt.out_dir + "/metrics.json");
+  eval::write_report_html(opt.out_dir + "/report.html", report, {"trajectories.png"}, "AIMBot scenario: " + sc.name);
+  return report;
+}
+
+}  // namespace aimbot::tools

@@ -1,0 +1,59 @@
+// A scenario: a world, a robot, simulator settings, a scripted drive and the
+// pass criteria. Read from YAML with every key checked (unknown keys and
+// out-of-range values are InputErrors naming the file and key).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aimbot/hal/types.hpp"
+#include "aimbot/sim/physics.hpp"
+#include "aimbot/sim/simulator.hpp"
+
+namespace aimbot::tools {
+
+struct DriveScript {
+  std::vector<Eigen::Vector2d> waypoints_m;
+  int loops = 1;
+  double speed_mps = 0.3;
+  double yaw_rate_dps = 45.0;
+  double reach_radius_m = 0.10;
+};
+
+struct CameraCapture {
+  double every_m = 0.0;  // 0: no distance-triggered frames
+  int max_frames = 0;    // 0: unlimited
+  double pan_deg = 0.0;
+  double tilt_deg = 0.0;
+  bool save_frames = false;
+};
+
+struct CriterionSpec {
+  std::string metric;
+  std::string op;
+  double threshold = 0.0;
+};
+
+struct Scenario {
+  std::string path;
+  std::string name;
+  std::string description;
+  std::string world_path;
+  std::string robot_path;
+  double duration_s = 600.0;
+  hal::Pose2 start;
+  sim::SimConfig sim;
+  DriveScript drive;
+  CameraCapture capture;
+  std::vector<sim::MovingObstacle> obstacles;
+  std::vector<CriterionSpec> criteria;
+};
+
+// Paths in the file are relative to the file. Throws InputError.
+Scenario load_scenario(const std::string& path);
+
+// The robot description used when a scenario names none.
+std::string default_robot_path();
+
+}  // namespace aimbot::tools
