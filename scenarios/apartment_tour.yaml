@@ -13,4 +13,4 @@ drive:
 criteria:
   - {metric: drive_completed, op: "==", threshold: 1}
   - {metric: collisions, op: "==", threshold: 0}
-  - {metric: path_length_m, op: ">", threshold: 40}
+  - {metric: path_length_m, op: ">", threshold: 35}

@@ -21,3 +21,5 @@ target_link_libraries(aimbot_sim
   PRIVATE embree sdformat12::sdformat12 tinyobjloader::tinyobjloader ${BULLET_LIBRARIES}
           opencv_core opencv_imgproc opencv_imgcodecs)
 aimbot_warnings(aimbot_sim)
+# Lets sqrt inline (no errno branch); results are unchanged, unlike -ffast-math.
+target_compile_options(aimbot_sim PRIVATE -fno-math-errno)

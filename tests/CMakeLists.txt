@@ -44,3 +44,9 @@ foreach(scenario ${AIMBOT_SCENARIOS})
     COMMAND aimbot run ${scenario} --out ${CMAKE_BINARY_DIR}/scenario_runs/${name})
   set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 900 LABELS scenario)
 endforeach()
+
+# The layering check itself must fail on a stack file that includes sim/.
+add_test(NAME layering.check_catches_a_violation
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/tests/fixtures/layering_bad -DBINARY_DIR=${CMAKE_BINARY_DIR}/no_such_dir
+          -P ${CMAKE_SOURCE_DIR}/tests/check_layering.cmake)
+set_tests_properties(layering.check_catches_a_violation PROPERTIES WILL_FAIL TRUE)

@@ -3,7 +3,9 @@
 file(GLOB_RECURSE files ${SOURCE_DIR}/stack/*.hpp ${SOURCE_DIR}/stack/*.cpp ${SOURCE_DIR}/stack/*.h ${SOURCE_DIR}/stack/*.txt)
 set(bad "")
 foreach(f ${files})
-  file(STRINGS ${f} lines REGEX "(#include[ \t]*[<\"](aimbot/sim/|sim/|embree|btBullet|sdf/))|aimbot_sim")
+  # Includes of sim headers or its libraries; in CMake files, aimbot_sim
+  # outside comments.
+  file(STRINGS ${f} lines REGEX "(#include[ \t]*[<\"](aimbot/sim/|sim/|embree|btBullet|sdf/))|^[^#]*aimbot_sim")
   if(lines)
     list(APPEND bad "${f}: ${lines}")
   endif()

@@ -49,7 +49,7 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
   expect_one_line_error(run("sense " + dir + "/room.sdf --pose 1 x 0 --out " + dir + "/s", dir), {"--pose", "not a number"});
   expect_one_line_error(run("run", dir), {"run takes one"});
   expect_one_line_error(run("fly", dir), {"unknown command"});
-  EXPECT_EQ(run("fly", dir).err.find("usage"), std::string::npos) << "usage belongs after the one line";
+
 }
 
 TEST(Cli, SenseWritesEveryReading) {

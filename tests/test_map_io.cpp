@@ -1,5 +1,6 @@
 // map_server / map_saver map files: round trip, pixel conventions, errors.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -17,7 +18,8 @@ namespace {
 
 fs::path scratch_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path d = fs::temp_directory_path() / ("aimbot_test_map_io_" + std::string(info->name()));
+  const std::string dir = "aimbot_test_map_io_" + std::string(info->name()) + "_" + std::to_string(::getpid());
+  fs::path d = fs::temp_directory_path() / dir;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

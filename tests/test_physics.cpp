@@ -97,7 +97,7 @@ TEST(PanTilt, MovesAtServoSpeedAndClampsToLimits) {
   s.pan_tilt().command(M_PI, 0.0);  // beyond +90 degrees: clamped
   int steps = 0;
   while (s.pan_tilt().state().moving && steps < 10000) { s.step(); ++steps; }
-  EXPECT_NEAR(s.pan_tilt().state().pan_rad, M_PI / 2, 1e-9);
+  EXPECT_NEAR(s.pan_tilt().state().pan_rad, M_PI / 2, 1e-7);  // the URDF limit has 8 digits
   // 90 degrees at 0.21 s per 60 degrees = 0.315 s.
   EXPECT_NEAR(steps * s.dt_s(), 0.315, 0.01);
 }

@@ -58,9 +58,11 @@ TEST(Raycast, BoxDistancesMatchSlabMethodAndMissesAreInfinite) {
   Rng rng(11);
   int hits_seen = 0, misses_seen = 0;
   for (int i = 0; i < 3000; ++i) {
+    // Aim at a random point of a region twice the box's size: about half hit.
     const Eigen::Vector3d origin(rng.uniform(-2, 0), rng.uniform(-3, 1), rng.uniform(0, 1));
-    const double az = rng.uniform(-M_PI / 2, M_PI / 2), el = rng.uniform(-0.6, 0.6);
-    const Eigen::Vector3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    const Eigen::Vector3d target = centre + Eigen::Vector3d(rng.uniform(-1, 1) * size.x(), rng.uniform(-1, 1) * size.y(),
+                                                            rng.uniform(-1, 1) * size.z());
+    const Eigen::Vector3d dir = (target - origin).normalized();
     const double expected = ray_box(origin, dir, centre - 0.5 * size, centre + 0.5 * size);
     const Eigen::Vector3f of = origin.cast<float>(), df = dir.cast<float>();
     RayHit h;

@@ -21,13 +21,13 @@ std::string slurp(const std::string& path) {
 }
 
 // A 12 s drive in the test room with every sensor on.
-std::string small_scenario(const std::string& dir, const std::string& extra = "") {
+std::string small_scenario(const std::string& dir, const std::string& extra = "", const std::string& sensors_extra = "") {
   test::write_file(dir + "/room.sdf", test::sdf_world(test::room_models()));
   return test::write_file(dir + "/s.yaml",
       "name: tiny\nworld: room.sdf\nseed: 7\nduration_s: 12\nstart: {x_m: 2, y_m: 2, yaw_deg: 0}\n"
-      "drive:\n  speed_mps: 0.5\n  waypoints: [[5, 2], [5, 5]]\n"
-      "sensors:\n  camera: {rate_hz: 1, width_px: 160, height_px: 120}\n" + extra +
-      "criteria:\n  - {metric: collisions, op: '==', threshold: 0}\n");
+      "drive:\n  speed_mps: 0.5\n  waypoints: [[5, 2], [5, 5]]\n" +
+      extra + "criteria:\n  - {metric: collisions, op: '==', threshold: 0}\n" +
+      "sensors:\n  camera: {rate_hz: 1, width_px: 160, height_px: 120}\n" + sensors_extra);
 }
 
 template <typename F>
@@ -65,7 +65,9 @@ TEST(Scenario, SameSeedGivesBitIdenticalLogsAndAnotherSeedDoesNot) {
 TEST(Scenario, UnknownKeysAreRejectedWithTheirPath) {
   const std::string dir = test::temp_dir("s");
   const std::string top = small_scenario(dir, "colour_mode: fancy\n");
-  EXPECT_NE(input_error_of([&] { load_scenario(top); }).find("colour_mode: unknown key"), std::string::npos);
+  const std::string top_msg = input_error_of([&] { load_scenario(top); });
+  EXPECT_NE(top_msg.find("colour_mode"), std::string::npos) << top_msg;
+  EXPECT_NE(top_msg.find("unknown key"), std::string::npos) << top_msg;
   const std::string nested = small_scenario(dir, "base: {slipstd: 0.1}\n");
   const std::string msg = input_error_of([&] { load_scenario(nested); });
   EXPECT_NE(msg.find("s.yaml"), std::string::npos) << msg;
@@ -74,16 +76,15 @@ TEST(Scenario, UnknownKeysAreRejectedWithTheirPath) {
 
 TEST(Scenario, OutOfRangeAndMalformedValuesNameTheKey) {
   const std::string dir = test::temp_dir("s");
-  struct Case { std::string extra, needle; };
+  struct Case { std::string extra, sensors_extra, needle; };
   for (const Case& c : std::vector<Case>{
-           {"base: {slip_std: 3}\n", "base.slip_std"},
-           {"sensors:\n  lidar: {rate_hz: -1}\n", "sensors.lidar.rate_hz"},
-           {"physics_rate_hz: fast\n", "physics_rate_hz"},
-           {"obstacles:\n  - {radius_m: 0.2}\n", "obstacles[0].waypoints"},
+           {"base: {slip_std: 3}\n", "", "base.slip_std"},
+           {"", "  lidar: {rate_hz: -1}\n", "sensors.lidar.rate_hz"},
+           {"", "  imu: {magnetic_zones: [{x_min_m: 1}]}\n", "sensors.imu.magnetic_zones[0].x_max_m"},
+           {"physics_rate_hz: fast\n", "", "physics_rate_hz"},
+           {"obstacles:\n  - {radius_m: 0.2}\n", "", "obstacles[0].waypoints"},
        }) {
-    // Later keys with the same name override earlier ones in YAML maps, so
-    // write a fresh file per case.
-    const std::string msg = input_error_of([&] { load_scenario(small_scenario(dir, c.extra)); });
+    const std::string msg = input_error_of([&] { load_scenario(small_scenario(dir, c.extra, c.sensors_extra)); });
     EXPECT_NE(msg.find(c.needle), std::string::npos) << c.extra << " -> '" << msg << "'";
   }
   test::write_file(dir + "/bad.yaml", "name: x\nworld: [unclosed\n");

@@ -77,6 +77,25 @@ TEST(TrajectoryMetrics, AteSe3OfRigidlyMovedCopyIsZeroAndRecoversTransform) {
   EXPECT_TRUE(a.T_ref_est.isApprox(G.inverse(), 1e-9));
 }
 
+// A mirrored estimate must not be "aligned" by a reflection: alignment is a
+// proper rotation (det +1), so the mirror image keeps a large error.
+TEST(TrajectoryMetrics, AlignmentNeverReflects) {
+  const Traj ref = curvy(200);
+  Traj mirrored = ref;
+  for (StampedPose& p : mirrored) p.T.translation().y() *= -1.0;
+  const ev::AteResult a = ev::ate_se3(same_stamps(ref, mirrored));
+  EXPECT_NEAR(a.T_ref_est.linear().determinant(), 1.0, 1e-9);
+  EXPECT_GT(a.rmse_m, 0.1);
+  // Planar data: a mirror through the plane fits as well as the truth; the
+  // result must still be a rotation.
+  Traj flat = ref;
+  for (StampedPose& p : flat) p.T.translation().z() = 0.0;
+  const ev::AteResult f = ev::ate_se3(same_stamps(flat, ev::transform(some_rigid_transform(), flat)));
+  EXPECT_LT(f.rmse_m, 1e-9);
+  EXPECT_NEAR(f.T_ref_est.linear().determinant(), 1.0, 1e-9);
+  EXPECT_TRUE(f.T_ref_est.isApprox(some_rigid_transform().inverse(), 1e-9));
+}
+
 // Each reference pose appears twice (two stamps); the estimate puts one copy
 // +sigma and the other -sigma along a fixed direction. The offsets have zero
 // mean and zero correlation with the positions, so the best alignment is

@@ -1,5 +1,6 @@
 // TUM trajectory files: round trip, tolerated variants, errors naming the line.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -17,7 +18,8 @@ namespace {
 
 fs::path scratch(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path d = fs::temp_directory_path() / ("aimbot_test_tum_" + std::string(info->name()));
+  const std::string dir = "aimbot_test_tum_" + std::string(info->name()) + "_" + std::to_string(::getpid());
+  fs::path d = fs::temp_directory_path() / dir;
   fs::create_directories(d);
   return d / name;
 }

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include "aimbot/hal/error.hpp"
 
@@ -144,20 +145,30 @@ MatchedTrajectories associate(const std::vector<hal::StampedPose>& reference,
 }
 
 Eigen::Isometry3d align_se3(const MatchedTrajectories& m) {
-  const auto n = static_cast<Eigen::Index>(m.size());
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const std::size_t n = m.size();
   if (n == 0) return T;
-  Eigen::Matrix3Xd src(3, n), dst(3, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    src.col(i) = m.estimate[static_cast<std::size_t>(i)].T.translation();
-    dst.col(i) = m.reference[static_cast<std::size_t>(i)].T.translation();
+  Eigen::Vector3d mu_est = Eigen::Vector3d::Zero(), mu_ref = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    mu_est += m.estimate[i].T.translation();
+    mu_ref += m.reference[i].T.translation();
   }
+  mu_est /= static_cast<double>(n);
+  mu_ref /= static_cast<double>(n);
   if (n < 3) {  // rotation is not determined; match centroids only
-    T.translation() = dst.rowwise().mean() - src.rowwise().mean();
+    T.translation() = mu_ref - mu_est;
     return T;
   }
-  // Eigen's Umeyama handles the reflection case (det = -1) as the paper does.
-  T.matrix() = Eigen::umeyama(src, dst, /*with_scaling=*/false);
+  // Umeyama (1991) without scale. Written out rather than Eigen::umeyama,
+  // whose inlined packet code trips GCC 12's -Wmaybe-uninitialized at -O3.
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();  // sum (ref - mu_ref)(est - mu_est)^T
+  for (std::size_t i = 0; i < n; ++i)
+    cov += (m.reference[i].T.translation() - mu_ref) * (m.estimate[i].T.translation() - mu_est).transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
+  if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0.0) S(2, 2) = -1.0;  // no reflections
+  T.linear() = svd.matrixU() * S * svd.matrixV().transpose();
+  T.translation() = mu_ref - T.linear() * mu_est;
   return T;
 }
 

@@ -131,42 +131,49 @@ void Raycaster::commit() {
 
 void Raycaster::cast(const Eigen::Vector3f* origins, const Eigen::Vector3f* directions, int n, float near_m,
                      float far_m, bool coherent, RayHit* hits) const {
+  for (int start = 0; start < n; start += 8)
+    cast8(origins + start, directions + start, std::min(8, n - start), near_m, far_m, coherent, hits + start);
+}
+
+void Raycaster::cast8(const Eigen::Vector3f* origins, const Eigen::Vector3f* directions, int count, float near_m,
+                      float far_m, bool coherent, RayHit* hits) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   const bool instanced = impl_->top != impl_->static_scene;
   alignas(32) RTCRayHit8 rh;
   alignas(32) int valid[8];
-  for (int start = 0; start < n; start += 8) {
-    const int count = std::min(8, n - start);
-    fill_packet(rh, valid, origins + start, directions + start, count, near_m, far_m);
-    rtcIntersect8(valid, impl_->top, &ctx, &rh);
-    for (int k = 0; k < count; ++k) {
-      RayHit& h = hits[start + k];
-      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
-        h = RayHit{std::numeric_limits<float>::infinity(), -1, Eigen::Vector3f::Zero(), Eigen::Vector2f::Zero()};
-        continue;
-      }
-      h.distance_m = rh.ray.tfar[k];
-      Eigen::Vector3f ng(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
-      const TriangleMesh* mesh = nullptr;
-      const unsigned inst = rh.hit.instID[0][k];
-      if (!instanced || inst == impl_->static_instance_id) {
-        h.surface = static_cast<int>(rh.hit.geomID[k]);
-        mesh = &surfaces_[rh.hit.geomID[k]];
-      } else {
-        const int ob = static_cast<int>(inst) - 1;
-        h.surface = -1 - ob;
-        mesh = &obstacles_[static_cast<std::size_t>(ob)];
-        ng = obstacle_poses_[static_cast<std::size_t>(ob)].linear() * ng;  // Ng is in instance space
-      }
-      ng.normalize();
-      const Eigen::Vector3f& d = directions[start + k];
-      h.normal_world = ng.dot(d) > 0.0f ? -ng : ng;
-      const auto& tri = mesh->triangles[rh.hit.primID[k]];
-      const float u = rh.hit.u[k], v = rh.hit.v[k];
-      h.uv = (1.0f - u - v) * mesh->uvs[tri[0]] + u * mesh->uvs[tri[1]] + v * mesh->uvs[tri[2]];
+  fill_packet(rh, valid, origins, directions, count, near_m, far_m);
+  rtcIntersect8(valid, impl_->top, &ctx, &rh);
+  for (int k = 0; k < count; ++k) {
+    RayHit& h = hits[k];
+    if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+      h.distance_m = std::numeric_limits<float>::infinity();
+      h.surface = -1 - static_cast<int>(obstacles_.size());  // no surface at all
+      continue;
     }
+    h.distance_m = rh.ray.tfar[k];
+    Eigen::Vector3f ng(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
+    const TriangleMesh* mesh = nullptr;
+    const unsigned inst = rh.hit.instID[0][k];
+    if (!instanced || inst == impl_->static_instance_id) {
+      h.surface = static_cast<int>(rh.hit.geomID[k]);
+      if (need_uv_.empty() || need_uv_[rh.hit.geomID[k]]) mesh = &surfaces_[rh.hit.geomID[k]];
+    } else {
+      const int ob = static_cast<int>(inst) - 1;
+      h.surface = -1 - ob;
+      mesh = &obstacles_[static_cast<std::size_t>(ob)];
+      ng = obstacle_poses_[static_cast<std::size_t>(ob)].linear() * ng;  // Ng is in instance space
+    }
+    ng.normalize();
+    h.normal_world = ng.dot(directions[k]) > 0.0f ? -ng : ng;
+    if (!mesh) {
+      h.uv.setZero();
+      continue;
+    }
+    const auto& tri = mesh->triangles[rh.hit.primID[k]];
+    const float u = rh.hit.u[k], v = rh.hit.v[k];
+    h.uv = (1.0f - u - v) * mesh->uvs[tri[0]] + u * mesh->uvs[tri[1]] + v * mesh->uvs[tri[2]];
   }
 }
 

@@ -19,6 +19,14 @@ RgbdModel::RgbdModel(const CameraConfig& config) : config_(config) {
   k.fy_px = 0.5 * config.height_px / std::tan(0.5 * config.vfov_deg * M_PI / 180.0);
   k.cx_px = 0.5 * config.width_px - 0.5;
   k.cy_px = 0.5 * config.height_px - 0.5;
+  if (config.disparity_subpixel > 0.0) {
+    // Steps up to the one for half the minimum range (noise can push a
+    // reading below range_min; it is rejected after the lookup).
+    const double fb_sub = k.fx_px * config.baseline_m * config.disparity_subpixel;
+    const auto steps = static_cast<std::size_t>(std::ceil(fb_sub / std::max(0.05, 0.5 * config.range_min_m))) + 2;
+    z_of_disparity_step_.resize(steps);
+    for (std::size_t i = 1; i < steps; ++i) z_of_disparity_step_[i] = static_cast<float>(fb_sub / static_cast<double>(i));
+  }
   // Rays in tile order so every packet holds neighbouring pixels (coherent).
   for (int ty = 0; ty < config.height_px; ty += kTileH)
     for (int tx = 0; tx < config.width_px; tx += kTileW)
@@ -27,6 +35,7 @@ RgbdModel::RgbdModel(const CameraConfig& config) : config_(config) {
           directions_optical_.emplace_back(static_cast<float>((x - k.cx_px) / k.fx_px),
                                            static_cast<float>((y - k.cy_px) / k.fy_px), 1.0f);
           pixel_of_ray_.push_back(y * config.width_px + x);
+          inv_norm_.push_back(1.0f / directions_optical_.back().norm());
         }
 }
 
@@ -34,25 +43,23 @@ void RgbdModel::primary_rays_only(const Scene& scene, const Eigen::Isometry3d& T
                                   std::vector<float>& t) const {
   const std::size_t n = directions_optical_.size();
   const Eigen::Matrix3f R = T_world_optical.linear().cast<float>();
-  std::vector<Eigen::Vector3f> dirs(n);
-  for (std::size_t i = 0; i < n; ++i) dirs[i] = R * directions_optical_[i];
-  std::vector<Eigen::Vector3f> origins(n, T_world_optical.translation().cast<float>());
+  const Eigen::Vector3f o = T_world_optical.translation().cast<float>();
+  const Eigen::Vector3f origins[8] = {o, o, o, o, o, o, o, o};
+  Eigen::Vector3f d[8];
   t.resize(n);
-  scene.raycaster().cast_distance_only(origins.data(), dirs.data(), static_cast<int>(n),
-                                       static_cast<float>(config_.range_max_m) * 2.0f, true, t.data());
+  for (std::size_t base = 0; base < n; base += 8) {
+    for (int k = 0; k < 8; ++k) d[k] = R * directions_optical_[base + static_cast<std::size_t>(k)];
+    scene.raycaster().cast_distance_only(origins, d, 8, static_cast<float>(config_.range_max_m) * 1.5f, true,
+                                         t.data() + base);
+  }
 }
 
 hal::RgbdFrame RgbdModel::render(const Scene& scene, const Eigen::Isometry3d& T_world_optical, hal::Stamp stamp,
                                  Rng& rng, ColourGains* gains_out) const {
   const std::size_t n = directions_optical_.size();
   const Eigen::Matrix3f R = T_world_optical.linear().cast<float>();
-  std::vector<Eigen::Vector3f> dirs(n);
-  for (std::size_t i = 0; i < n; ++i) dirs[i] = R * directions_optical_[i];
-  std::vector<Eigen::Vector3f> origins(n, T_world_optical.translation().cast<float>());
-  std::vector<RayHit> hits(n);
-  // Directions have optical z = 1, so the ray parameter at a hit is the depth.
-  scene.raycaster().cast(origins.data(), dirs.data(), static_cast<int>(n), 0.0f,
-                         static_cast<float>(config_.range_max_m) * 1.5f, true, hits.data());
+  const Eigen::Vector3f o = T_world_optical.translation().cast<float>();
+  const Eigen::Vector3f origins[8] = {o, o, o, o, o, o, o, o};
 
   ColourGains gains;
   if (config_.auto_exposure) {
@@ -68,55 +75,68 @@ hal::RgbdFrame RgbdModel::render(const Scene& scene, const Eigen::Isometry3d& T_
   f.depth_m.assign(n, 0.0f);
   f.rgb.assign(3 * n, 0);
   const float cos_grazing = static_cast<float>(std::cos(config_.grazing_max_deg * M_PI / 180.0));
-  const float fb = static_cast<float>(intrinsics_.fx_px * config_.baseline_m);
-  const float sub = static_cast<float>(config_.disparity_subpixel);
+  const float fb_sub = static_cast<float>(intrinsics_.fx_px * config_.baseline_m * config_.disparity_subpixel);
   const float zmin = static_cast<float>(config_.range_min_m), zmax = static_cast<float>(config_.range_max_m);
-  const float k = static_cast<float>(config_.depth_noise_k);
+  const float k_noise = static_cast<float>(config_.depth_noise_k);
   const float ambient = static_cast<float>(config_.light_ambient);
 
-  for (std::size_t i = 0; i < n; ++i) {
-    const RayHit& h = hits[i];
-    const float noise = rng.table_normal();  // drawn for every pixel: stream position is fixed
-    const int px = pixel_of_ray_[i];
-    if (!std::isfinite(h.distance_m)) continue;
-    const float cos_inc = std::abs(h.normal_world.dot(dirs[i])) / dirs[i].norm();
-    // Colour is seen even where the depth sensor fails (separate RGB sensor).
-    const Eigen::Vector3f rgb = scene.albedo(h).cwiseProduct(gain) * (ambient + (1.0f - ambient) * cos_inc);
-    for (int c = 0; c < 3; ++c) f.rgb[3 * static_cast<std::size_t>(px) + c] = static_cast<std::uint8_t>(std::clamp(rgb[c], 0.0f, 255.0f));
-    float z = h.distance_m;
-    if (z < zmin || z > zmax || cos_inc < cos_grazing) continue;
-    z += noise * k * z * z;
-    if (sub > 0.0f) {
-      // Structured light measures disparity in 1/sub pixel steps.
-      const float disparity = std::round(fb / z * sub) / sub;
-      if (disparity <= 0.0f) continue;
-      z = fb / disparity;
+  // Shade packet by packet while its hits are in cache. Directions have
+  // optical z = 1, so the ray parameter at a hit is the depth.
+  Eigen::Vector3f d[8];
+  RayHit hits[8];
+  for (std::size_t base = 0; base < n; base += 8) {
+    for (int k = 0; k < 8; ++k) d[k] = R * directions_optical_[base + static_cast<std::size_t>(k)];
+    scene.raycaster().cast8(origins, d, 8, 0.0f, zmax * 1.5f, true, hits);
+    for (int k = 0; k < 8; ++k) {
+      const std::size_t i = base + static_cast<std::size_t>(k);
+      const RayHit& h = hits[k];
+      const float noise = rng.table_normal();  // drawn for every pixel: stream position is fixed
+      if (!std::isfinite(h.distance_m)) continue;
+      const auto px = static_cast<std::size_t>(pixel_of_ray_[i]);
+      const float cos_inc = std::abs(h.normal_world.dot(d[k])) * inv_norm_[i];
+      // Colour is seen even where the depth sensor fails (separate RGB sensor).
+      const Eigen::Vector3f rgb = scene.albedo(h).cwiseProduct(gain) * (ambient + (1.0f - ambient) * cos_inc);
+      std::uint8_t* out = &f.rgb[3 * px];
+      for (int c = 0; c < 3; ++c) out[c] = static_cast<std::uint8_t>(std::clamp(rgb[c], 0.0f, 255.0f));
+      float z = h.distance_m;
+      if (z < zmin || z > zmax || cos_inc < cos_grazing) continue;
+      z += noise * k_noise * z * z;
+      if (!z_of_disparity_step_.empty()) {
+        // Structured light measures disparity in 1/sub pixel steps; the depth
+        // of each step comes from a table (no second division per pixel).
+        const auto step = static_cast<std::size_t>(fb_sub / z + 0.5f);
+        if (step == 0 || step >= z_of_disparity_step_.size()) continue;
+        z = z_of_disparity_step_[step];
+      }
+      if (z < zmin || z > zmax) continue;
+      f.depth_m[px] = z;
     }
-    if (z < zmin || z > zmax) continue;
-    f.depth_m[static_cast<std::size_t>(px)] = z;
   }
 
   // Depth edges: the projector/sensor baseline leaves no valid depth where a
   // neighbour jumps far (shadows, mixed pixels).
   if (config_.edge_jump_m > 0.0) {
-    const int w = intrinsics_.width_px, hgt = intrinsics_.height_px;
+    // Branch-free flags per neighbour pair so the compiler can vectorise:
+    // a pair is an edge if the depths jump or exactly one of them is invalid.
+    const std::size_t w = static_cast<std::size_t>(intrinsics_.width_px);
+    const std::size_t hgt = static_cast<std::size_t>(intrinsics_.height_px);
     const float jump = static_cast<float>(config_.edge_jump_m);
-    std::vector<std::uint8_t> kill(n, 0);
-    for (int y = 0; y < hgt; ++y)
-      for (int x = 0; x < w; ++x) {
-        const std::size_t p = static_cast<std::size_t>(y) * w + x;
-        const float z = f.depth_m[p];
-        if (x + 1 < w) {
-          const float zr = f.depth_m[p + 1];
-          if ((z > 0) != (zr > 0) || std::abs(z - zr) > jump) kill[p] = kill[p + 1] = 1;
-        }
-        if (y + 1 < hgt) {
-          const float zd = f.depth_m[p + static_cast<std::size_t>(w)];
-          if ((z > 0) != (zd > 0) || std::abs(z - zd) > jump) kill[p] = kill[p + static_cast<std::size_t>(w)] = 1;
-        }
-      }
-    for (std::size_t p = 0; p < n; ++p)
-      if (kill[p]) f.depth_m[p] = 0.0f;
+    const float* z = f.depth_m.data();
+    // Scratch reused across frames (per thread): a fresh 600 kB per frame
+    // costs page faults comparable to the whole edge pass.
+    thread_local std::vector<std::uint8_t> edge_right, edge_down;
+    edge_right.assign(n, 0);
+    edge_down.assign(n, 0);
+    for (std::size_t p = 0; p + 1 < n; ++p)
+      edge_right[p] = static_cast<std::uint8_t>((std::abs(z[p] - z[p + 1]) > jump) | ((z[p] > 0.0f) ^ (z[p + 1] > 0.0f)));
+    for (std::size_t p = 0; p + w < n; ++p)
+      edge_down[p] = static_cast<std::uint8_t>((std::abs(z[p] - z[p + w]) > jump) | ((z[p] > 0.0f) ^ (z[p + w] > 0.0f)));
+    for (std::size_t y = 0; y < hgt; ++y) edge_right[y * w + w - 1] = 0;  // no pair across rows
+    for (std::size_t p = 0; p < n; ++p) {
+      const std::size_t x = p % w;
+      const bool kill = edge_right[p] | (x > 0 && edge_right[p - 1]) | edge_down[p] | (p >= w && edge_down[p - w]);
+      if (kill) f.depth_m[p] = 0.0f;
+    }
   }
   return f;
 }

@@ -86,6 +86,8 @@ Material read_material(const sdf::Material* m, const fs::path& dir, const std::s
 
 World load_world(const std::string& sdf_path) {
   if (!fs::is_regular_file(sdf_path)) throw input_error(sdf_path, "", "world file not found");
+  // libsdformat prints its own coloured errors to stderr; we report one line.
+  sdf::Console::Instance()->SetQuiet(true);
   sdf::Root root;
   const sdf::Errors errors = root.Load(sdf_path);
   if (!errors.empty()) {

@@ -148,16 +148,20 @@ int cmd_world(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    std::fputs(kUsage, argc < 2 ? stderr : stdout);
-    return argc < 2 ? 2 : 0;
+  if (argc < 2) {
+    std::fputs("aimbot: error: missing command (see aimbot --help)\n", stderr);
+    return 2;
+  }
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs(kUsage, stdout);
+    return 0;
   }
   const std::string cmd = argv[1];
   try {
     if (cmd == "run") return cmd_run(argc, argv);
     if (cmd == "sense") return cmd_sense(argc, argv);
     if (cmd == "world") return cmd_world(argc, argv);
-    std::fprintf(stderr, "aimbot: unknown command '%s'\n%s", cmd.c_str(), kUsage);
+    std::fprintf(stderr, "aimbot: error: unknown command '%s' (see aimbot --help)\n", cmd.c_str());
     return 2;
   } catch (const InputError& e) {
     std::fprintf(stderr, "aimbot: error: %s\n", e.what());

@@ -12,6 +12,7 @@
 #include "aimbot/io/tum.hpp"
 #include "aimbot/sim/groundtruth.hpp"
 #include "aimbot/stack/wheel_odometry.hpp"
+#include "drive_controller.hpp"
 #include "frame_io.hpp"
 #include "sensor_digest.hpp"
 
@@ -19,18 +20,6 @@ namespace aimbot::tools {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Turn toward the waypoint, then drive with a heading correction; slows down
-// near the goal so the reach radius is not overshot.
-hal::Twist2 follow(const hal::Pose2& pose, const Eigen::Vector2d& goal, const DriveScript& d) {
-  const Eigen::Vector2d to = goal - Eigen::Vector2d(pose.x_m, pose.y_m);
-  const double heading_error = std::remainder(std::atan2(to.y(), to.x()) - pose.yaw_rad, 2.0 * M_PI);
-  const double w_max = d.yaw_rate_dps * M_PI / 180.0;
-  hal::Twist2 t;
-  t.angular_radps = std::clamp(2.0 * heading_error, -w_max, w_max);
-  if (std::abs(heading_error) < 0.5) t.linear_mps = std::min(d.speed_mps, 0.8 * to.norm() + 0.05) * std::cos(heading_error);
-  return t;
-}
 
 hal::StampedPose stamped(double t, const Eigen::Isometry3d& T) { return hal::StampedPose{t, T}; }
 
@@ -78,7 +67,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
         }
       }
     }
-    simulator.drive_base().command(done ? hal::Twist2{} : follow(pose, sc.drive.waypoints_m[waypoint], sc.drive));
+    simulator.drive_base().command(done ? hal::Twist2{} : follow_waypoint(pose, sc.drive.waypoints_m[waypoint], sc.drive.speed_mps, sc.drive.yaw_rate_dps * M_PI / 180.0));
     if (done && simulator.time() > 0.0) break;
 
     if (sc.capture.every_m > 0.0 && simulator.true_distance_m() >= next_capture_m &&

@@ -34,6 +34,10 @@ class Raycaster {
   Raycaster(const Raycaster&) = delete;
   Raycaster& operator=(const Raycaster&) = delete;
 
+  // Hits on surfaces marked false here get no texture coordinates (uv stays
+  // zero): interpolating them costs a third of the hit record. Default: all.
+  void set_surfaces_need_uv(std::vector<bool> need_uv) { need_uv_ = std::move(need_uv); }
+
   void set_obstacle_pose(int obstacle, const Eigen::Isometry3f& T_world_obstacle);
   void commit();
 
@@ -41,6 +45,10 @@ class Raycaster {
   // neighbours (camera tiles), which lets it traverse them as a packet.
   void cast(const Eigen::Vector3f* origins, const Eigen::Vector3f* directions, int n, float near_m, float far_m,
             bool coherent, RayHit* hits) const;
+  // One packet of up to 8 rays (count <= 8): the building block for callers
+  // that shade as they go, keeping their working set in cache.
+  void cast8(const Eigen::Vector3f* origins, const Eigen::Vector3f* directions, int count, float near_m, float far_m,
+             bool coherent, RayHit* hits) const;
   // Distance only (no hit record): the bare primary-ray cost for benchmarks.
   void cast_distance_only(const Eigen::Vector3f* origins, const Eigen::Vector3f* directions, int n, float far_m,
                           bool coherent, float* distances) const;
@@ -54,6 +62,7 @@ class Raycaster {
   std::vector<TriangleMesh> surfaces_;
   std::vector<TriangleMesh> obstacles_;
   std::vector<Eigen::Isometry3f> obstacle_poses_;
+  std::vector<bool> need_uv_;
 };
 
 }  // namespace aimbot::sim

@@ -58,7 +58,7 @@ class Rng {
     const auto index = static_cast<std::uint16_t>(table_bits_ & 0xFFFFu);
     table_bits_ >>= 16;
     --table_bits_left_;
-    return normal_table()[index];
+    return table_[index];
   }
 
  private:
@@ -71,6 +71,7 @@ class Rng {
   }
   static const float* normal_table();
   std::uint64_t s_[4];
+  const float* table_ = normal_table();
   std::uint64_t table_bits_ = 0;
   int table_bits_left_ = 0;
   double spare_ = 0.0;

@@ -78,6 +78,8 @@ class RgbdModel {
   hal::CameraIntrinsics intrinsics_;
   std::vector<Eigen::Vector3f> directions_optical_;  // z = 1, in tile order
   std::vector<int> pixel_of_ray_;                    // tile order -> row-major index
+  std::vector<float> inv_norm_;                      // 1 / |direction|
+  std::vector<float> z_of_disparity_step_;           // depth of each 1/sub px step
 };
 
 // An area where the magnetometer's yaw is pulled off by steel in the walls.

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages AIMBot needs (only those missing), then
+# configures and builds it in ./build (Release, ccache when present).
+# Idempotent: a second run installs nothing and rebuilds only what changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake pkg-config ccache
+  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
+  libopencv-dev libembree-dev libbullet-dev libsdformat-dev liburdfdom-dev libtinyobjloader-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+JOBS="${AIMBOT_JOBS:-$(nproc 2>/dev/null || echo 2)}"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${AIMBOT_DATA_DIR:+-DAIMBOT_DATA_DIR="$AIMBOT_DATA_DIR"} >/dev/null
+cmake --build build -j "$JOBS"
