@@ -104,3 +104,38 @@ TEST(PanTilt, MovesAtServoSpeedAndClampsToLimits) {
 
 }  // namespace
 }  // namespace aimbot::sim
+
+namespace aimbot::sim {
+namespace {
+
+TEST(Physics, AWalkingObstacleThatRunsIntoTheRobotCountsACollisionAndIsSeen) {
+  const Fixture f = make();
+  MovingObstacle person;
+  person.waypoints_m = {Eigen::Vector2d(5.0, 7.0), Eigen::Vector2d(5.0, 1.0)};
+  person.speed_mps = 0.5;
+  SimConfig cfg = ideal();
+  cfg.lidar.noise_std_m = 0.0;
+  cfg.lidar.dropout_prob = 0.0;
+  cfg.lidar.max_range_prob = 0.0;
+  Simulator s(f.world, f.robot, cfg, hal::Pose2{5.0, 4.0, M_PI / 2}, {person});  // robot stands in its path
+  // At t = 0 the person (r 0.25) is 3 m ahead; the laser sits 0.2 m ahead of the base.
+  auto scan = s.laser().take_scan();
+  ASSERT_TRUE(scan.has_value());
+  const std::size_t centre = scan->ranges_m.size() / 2;
+  EXPECT_NEAR(scan->ranges_m[centre], 7.0 - 0.25 - 4.2, 0.01);
+  for (int i = 0; i < 5000; ++i) s.step();  // 10 s: it walks into the robot
+  EXPECT_GE(s.collisions(), 1);
+}
+
+TEST(Simulator, InterfacesHandTheStackEveryRole) {
+  const Fixture f = make();
+  Simulator s(f.world, f.robot, ideal(), hal::Pose2{5, 4, 0});
+  const hal::RobotInterfaces io = s.interfaces();
+  EXPECT_TRUE(io.clock && io.drive && io.laser && io.imu && io.pan_tilt);
+  EXPECT_EQ(io.camera, nullptr);  // disabled in this config
+  s.step();
+  EXPECT_DOUBLE_EQ(io.clock->now(), s.dt_s());
+}
+
+}  // namespace
+}  // namespace aimbot::sim

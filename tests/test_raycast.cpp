@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "aimbot/hal/error.hpp"
 #include "aimbot/sim/mesh.hpp"
 #include "aimbot/sim/raycaster.hpp"
 #include "aimbot/sim/rng.hpp"
@@ -103,6 +104,43 @@ TEST(Raycast, RotatedBoxAndMovingObstacle) {
   rc.cast(&o, &d, 1, 0.0f, 100.0f, false, &h);
   EXPECT_NEAR(h.distance_m, 5.0 - std::sqrt(0.5), 1e-4);  // the rotated box's corner
   EXPECT_EQ(h.surface, 0);
+}
+
+}  // namespace
+}  // namespace aimbot::sim
+
+namespace aimbot::sim {
+namespace {
+
+TEST(Raycast, ObjMeshFromTheShippedWorldIsHitWhereTheGeometrySays) {
+  Shape s;
+  s.kind = ShapeKind::kMesh;
+  s.mesh_path = std::string(AIMBOT_SOURCE_DIR) + "/worlds/meshes/pyramid.obj";
+  s.mesh_scale = Eigen::Vector3d(2, 2, 2);
+  const TriangleMesh m = shape_mesh(s);
+  EXPECT_EQ(m.triangles.size(), 6u);
+  EXPECT_NEAR(mesh_area_m2(m), 4.0 + 4.0 * std::sqrt(5.0), 1e-5);  // base 2x2, four faces of slant height sqrt(5)
+  Raycaster rc({m}, {});
+  // Straight down onto the apex region: the surface at (x, 0) is z = 2 (1 - |x|).
+  for (double x : {0.0, 0.2, 0.5, -0.7}) {
+    const Eigen::Vector3f o(static_cast<float>(x), 0.0f, 5.0f), d(0, 0, -1);
+    RayHit h;
+    rc.cast(&o, &d, 1, 0.0f, 10.0f, false, &h);
+    EXPECT_NEAR(h.distance_m, 5.0 - 2.0 * (1.0 - std::abs(x)), 1e-5) << x;
+  }
+}
+
+TEST(Raycast, BadObjIsAnInputErrorNamingTheFile) {
+  const std::string path = ::testing::TempDir() + "/aimbot_bad.obj";
+  FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs("v 0 0 0\nv 1 0 0\nf 1 2 7\n", f);
+  std::fclose(f);
+  try {
+    load_obj(path, Eigen::Vector3d::Ones());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("aimbot_bad.obj"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -99,6 +99,10 @@ hal::LaserScanner& Simulator::laser() { return views_->laser; }
 hal::RgbdCamera& Simulator::camera() { return views_->camera; }
 hal::Imu& Simulator::imu() { return views_->imu; }
 hal::PanTilt& Simulator::pan_tilt() { return views_->pan_tilt; }
+hal::RobotInterfaces Simulator::interfaces() {
+  return hal::RobotInterfaces{&clock(), &drive_base(), &laser(), config_.camera.enabled ? &camera() : nullptr,
+                              config_.imu.enabled ? &imu() : nullptr, &pan_tilt()};
+}
 
 Eigen::Isometry3d Simulator::true_T_world_base() const {
   const hal::Pose2 p = base_.pose();

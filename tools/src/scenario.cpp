@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/robot_interfaces.hpp"
 #include "checked_yaml.hpp"
 
 namespace aimbot::tools {
@@ -97,6 +98,12 @@ Scenario load_scenario(const std::string& path) {
   s.path = path;
   s.name = y.string("name", fs::path(path).stem().string());
   s.description = y.string("description", "");
+  hal::Backend backend = hal::Backend::kSim;
+  const std::string backend_name = y.string("backend", "sim");
+  if (!hal::parse_backend(backend_name, &backend)) throw input_error(path, "backend", "unknown backend '" + backend_name + "' (sim, replay, real)");
+  // Scenarios script a simulated world; replay and real runs come through
+  // `aimbot slam` and the robot launcher (issue 3 and later), not scenarios.
+  if (backend != hal::Backend::kSim) throw input_error(path, "backend", "scenarios run on the 'sim' backend only");
   s.world_path = relative_to(path, y.string("world"));
   s.robot_path = y.has("robot") ? relative_to(path, y.string("robot")) : default_robot_path();
   s.sim.seed = static_cast<std::uint64_t>(y.number("seed", 1, 0, 9.0e15));

@@ -14,6 +14,7 @@
 
 #include "aimbot/hal/interfaces.hpp"
 #include "aimbot/hal/robot_description.hpp"
+#include "aimbot/hal/robot_interfaces.hpp"
 #include "aimbot/sim/physics.hpp"
 #include "aimbot/sim/scene.hpp"
 #include "aimbot/sim/sensors.hpp"
@@ -56,6 +57,8 @@ class Simulator {
   hal::RgbdCamera& camera();
   hal::Imu& imu();
   hal::PanTilt& pan_tilt();
+  // All of the above, as the stack receives them.
+  hal::RobotInterfaces interfaces();
 
   // --- ground truth, evaluation only ---
   hal::Pose2 true_pose() const { return base_.pose(); }
