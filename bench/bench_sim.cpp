@@ -40,12 +40,13 @@ void BM_CameraBareVsFull(benchmark::State& state) {
   const Eigen::Isometry3d T = camera_pose();
   sim::Rng rng(1);
   std::vector<float> t;
+  hal::RgbdFrame f;  // buffers reused across frames, as t is for the bare pass
   double bare_s = 0.0, full_s = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     cam.primary_rays_only(scene, T, t);
     const auto t1 = std::chrono::steady_clock::now();
-    hal::RgbdFrame f = cam.render(scene, T, 0.0, rng);
+    cam.render_into(scene, T, 0.0, rng, f);
     const auto t2 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(t.data());
     benchmark::DoNotOptimize(f.depth_m.data());

@@ -56,6 +56,13 @@ void RgbdModel::primary_rays_only(const Scene& scene, const Eigen::Isometry3d& T
 
 hal::RgbdFrame RgbdModel::render(const Scene& scene, const Eigen::Isometry3d& T_world_optical, hal::Stamp stamp,
                                  Rng& rng, ColourGains* gains_out) const {
+  hal::RgbdFrame f;
+  render_into(scene, T_world_optical, stamp, rng, f, gains_out);
+  return f;
+}
+
+void RgbdModel::render_into(const Scene& scene, const Eigen::Isometry3d& T_world_optical, hal::Stamp stamp, Rng& rng,
+                            hal::RgbdFrame& f, ColourGains* gains_out) const {
   const std::size_t n = directions_optical_.size();
   const Eigen::Matrix3f R = T_world_optical.linear().cast<float>();
   const Eigen::Vector3f o = T_world_optical.translation().cast<float>();
@@ -69,11 +76,11 @@ hal::RgbdFrame RgbdModel::render(const Scene& scene, const Eigen::Isometry3d& T_
   if (gains_out) *gains_out = gains;
   const Eigen::Vector3f gain = 255.0f * gains.exposure * gains.white_balance;
 
-  hal::RgbdFrame f;
   f.stamp = stamp;
   f.intrinsics = intrinsics_;
-  f.depth_m.assign(n, 0.0f);
-  f.rgb.assign(3 * n, 0);
+  // Every pixel is written below, so reused buffers need no clearing.
+  f.depth_m.resize(n);
+  f.rgb.resize(3 * n);
   const float cos_grazing = static_cast<float>(std::cos(config_.grazing_max_deg * M_PI / 180.0));
   const float fb_sub = static_cast<float>(intrinsics_.fx_px * config_.baseline_m * config_.disparity_subpixel);
   const float zmin = static_cast<float>(config_.range_min_m), zmax = static_cast<float>(config_.range_max_m);
@@ -91,13 +98,17 @@ hal::RgbdFrame RgbdModel::render(const Scene& scene, const Eigen::Isometry3d& T_
       const std::size_t i = base + static_cast<std::size_t>(k);
       const RayHit& h = hits[k];
       const float noise = rng.table_normal();  // drawn for every pixel: stream position is fixed
-      if (!std::isfinite(h.distance_m)) continue;
       const auto px = static_cast<std::size_t>(pixel_of_ray_[i]);
+      std::uint8_t* out = &f.rgb[3 * px];
+      f.depth_m[px] = 0.0f;
+      if (!std::isfinite(h.distance_m)) {
+        out[0] = out[1] = out[2] = 0;
+        continue;
+      }
       const float cos_inc = std::abs(h.normal_world.dot(d[k])) * inv_norm_[i];
       // Colour is seen even where the depth sensor fails (separate RGB sensor).
       const Eigen::Vector3f rgb = scene.albedo(h).cwiseProduct(gain) * (ambient + (1.0f - ambient) * cos_inc);
-      std::uint8_t* out = &f.rgb[3 * px];
-      for (int c = 0; c < 3; ++c) out[c] = static_cast<std::uint8_t>(std::clamp(rgb[c], 0.0f, 255.0f));
+      for (int c = 0; c < 3; ++c) out[c] = static_cast<std::uint8_t>(std::min(rgb[c], 255.0f));  // rgb >= 0
       float z = h.distance_m;
       if (z < zmin || z > zmax || cos_inc < cos_grazing) continue;
       z += noise * k_noise * z * z;
@@ -132,13 +143,15 @@ hal::RgbdFrame RgbdModel::render(const Scene& scene, const Eigen::Isometry3d& T_
     for (std::size_t p = 0; p + w < n; ++p)
       edge_down[p] = static_cast<std::uint8_t>((std::abs(z[p] - z[p + w]) > jump) | ((z[p] > 0.0f) ^ (z[p + w] > 0.0f)));
     for (std::size_t y = 0; y < hgt; ++y) edge_right[y * w + w - 1] = 0;  // no pair across rows
-    for (std::size_t p = 0; p < n; ++p) {
-      const std::size_t x = p % w;
-      const bool kill = edge_right[p] | (x > 0 && edge_right[p - 1]) | edge_down[p] | (p >= w && edge_down[p - w]);
-      if (kill) f.depth_m[p] = 0.0f;
+    for (std::size_t y = 0; y < hgt; ++y) {
+      const std::size_t row = y * w;
+      for (std::size_t x = 0; x < w; ++x) {
+        const std::size_t p = row + x;
+        const bool kill = edge_right[p] | (x > 0 && edge_right[p - 1]) | edge_down[p] | (y > 0 && edge_down[p - w]);
+        if (kill) f.depth_m[p] = 0.0f;
+      }
     }
   }
-  return f;
 }
 
 }  // namespace aimbot::sim

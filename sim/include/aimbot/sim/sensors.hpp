@@ -70,6 +70,10 @@ class RgbdModel {
   // `T_world_optical` is the optical frame (z forward, x right, y down).
   hal::RgbdFrame render(const Scene& scene, const Eigen::Isometry3d& T_world_optical, hal::Stamp stamp, Rng& rng,
                         ColourGains* gains_out = nullptr) const;
+  // The same into `frame`, reusing its buffers (no allocation when it already
+  // has the right size): for callers that render many frames.
+  void render_into(const Scene& scene, const Eigen::Isometry3d& T_world_optical, hal::Stamp stamp, Rng& rng,
+                   hal::RgbdFrame& frame, ColourGains* gains_out = nullptr) const;
   // The bare pass a benchmark compares against: the same rays, distance only.
   void primary_rays_only(const Scene& scene, const Eigen::Isometry3d& T_world_optical, std::vector<float>& t) const;
 

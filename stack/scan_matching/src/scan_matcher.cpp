@@ -1,0 +1,298 @@
+#include "aimbot/stack/scan_matcher.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
+
+namespace aimbot::stack {
+namespace {
+
+Eigen::Vector2d perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
+
+Eigen::Matrix2d rotation(double yaw_rad) {
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  Eigen::Matrix2d R;
+  R << c, -s, s, c;
+  return R;
+}
+
+// Least-squares line through points[lo..hi]: returns the unit normal and sets
+// offset so that normal . x = offset on the line.
+Eigen::Vector2d fit_line(const std::vector<Eigen::Vector2d>& points, int lo, int hi, double& offset) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (int k = lo; k <= hi; ++k) c += points[k];
+  c /= static_cast<double>(hi - lo + 1);
+  double sxx = 0.0, sxy = 0.0, syy = 0.0;
+  for (int k = lo; k <= hi; ++k) {
+    const Eigen::Vector2d d = points[k] - c;
+    sxx += d.x() * d.x();
+    sxy += d.x() * d.y();
+    syy += d.y() * d.y();
+  }
+  // Principal direction of the 2x2 scatter in closed form; the normal is
+  // perpendicular to it. Exact for two points (the line through them).
+  const double dir = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+  const Eigen::Vector2d n(-std::sin(dir), std::cos(dir));
+  offset = n.dot(c);
+  return n;
+}
+
+}  // namespace
+
+ScanPoints scan_to_points(const hal::LaserScan& scan) {
+  ScanPoints out;
+  const std::size_t n = scan.ranges_m.size();
+  const double a0 = scan.angle_min_rad, da = scan.angle_increment_rad;
+  // Inconsistent geometry yields no points rather than garbage bearings.
+  if (n == 0 || !std::isfinite(a0) || !std::isfinite(da) || (n > 1 && da == 0.0)) return out;
+  const double rmin = std::isfinite(scan.range_min_m) ? std::max(0.0f, scan.range_min_m) : 0.0;
+  const double rmax = scan.range_max_m;  // NaN compares false: every beam dropped
+  out.xy_m.reserve(n);
+  out.bearing_rad.reserve(n);
+  out.range_m.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = scan.ranges_m[i];
+    // REP-117: NaN is invalid, +inf is "nothing within range"; neither is a point.
+    if (!std::isfinite(r) || !(r >= rmin && r <= rmax) || r <= 0.0) continue;
+    const double a = a0 + static_cast<double>(i) * da;
+    out.xy_m.emplace_back(r * std::cos(a), r * std::sin(a));
+    out.bearing_rad.push_back(a);
+    out.range_m.push_back(r);
+  }
+  if (da < 0.0) {  // the search needs increasing bearings
+    std::reverse(out.xy_m.begin(), out.xy_m.end());
+    std::reverse(out.bearing_rad.begin(), out.bearing_rad.end());
+    std::reverse(out.range_m.begin(), out.range_m.end());
+  }
+  return out;
+}
+
+ScanMatcher::ScanMatcher(const ScanMatcherConfig& config) : config_(config) {}
+
+void ScanMatcher::set_reference(const hal::LaserScan& reference) {
+  ref_ = scan_to_points(reference);
+  const auto& p = ref_.xy_m;
+  const int n = static_cast<int>(p.size());
+  const int segs = std::max(0, n - 1);
+  seg_normal_.assign(segs, Eigen::Vector2d::UnitX());
+  seg_offset_m_.assign(segs, 0.0);
+  seg_valid_.assign(segs, 0);
+  auto connected = [&](int k) { return (p[k + 1] - p[k]).norm() <= config_.max_segment_length_m; };
+  for (int s = 0; s < segs; ++s) {
+    if (!connected(s)) continue;
+    seg_valid_[s] = 1;
+    // Grow the fit window along the surface while it stays connected and
+    // near the segment: averages range noise without crossing gaps.
+    const Eigen::Vector2d mid = 0.5 * (p[s] + p[s + 1]);
+    const double r = config_.line_fit_radius_m;
+    int lo = s, hi = s + 1;
+    while (lo > 0 && connected(lo - 1) && (p[lo - 1] - mid).norm() <= r) --lo;
+    while (hi + 1 < n && connected(hi) && (p[hi + 1] - mid).norm() <= r) ++hi;
+    seg_normal_[s] = fit_line(p, lo, hi, seg_offset_m_[s]);
+  }
+  // Censi's jump tables, each built in amortized O(n) by following the
+  // tables already built (like a "next greater element" chain).
+  const auto& rg = ref_.range_m;
+  up_bigger_.assign(n, n);
+  up_smaller_.assign(n, n);
+  down_bigger_.assign(n, -1);
+  down_smaller_.assign(n, -1);
+  for (int i = n - 2; i >= 0; --i) {
+    int j = i + 1;
+    while (j < n && rg[j] <= rg[i]) j = up_bigger_[j];
+    up_bigger_[i] = j;
+    j = i + 1;
+    while (j < n && rg[j] >= rg[i]) j = up_smaller_[j];
+    up_smaller_[i] = j;
+  }
+  for (int i = 1; i < n; ++i) {
+    int j = i - 1;
+    while (j >= 0 && rg[j] <= rg[i]) j = down_bigger_[j];
+    down_bigger_[i] = j;
+    j = i - 1;
+    while (j >= 0 && rg[j] >= rg[i]) j = down_smaller_[j];
+    down_smaller_[i] = j;
+  }
+}
+
+int ScanMatcher::closest_reference(const Eigen::Vector2d& q) const {
+  const int n = static_cast<int>(ref_.xy_m.size());
+  double best = config_.max_correspondence_dist_m * config_.max_correspondence_dist_m;
+  int best_j = -1;
+  if (config_.search == CorrespondenceSearch::kExhaustive) {
+    for (int j = 0; j < n; ++j) {
+      const double d2 = (ref_.xy_m[j] - q).squaredNorm();
+      if (d2 < best) best = d2, best_j = j;
+    }
+    return best_j;
+  }
+  const double rho = q.norm(), phi = std::atan2(q.y(), q.x());
+  const auto& a = ref_.bearing_rad;
+  const auto& rg = ref_.range_m;
+  const int start = static_cast<int>(std::lower_bound(a.begin(), a.end(), phi) - a.begin());
+  // A point at bearing offset D from q is at least rho*sin(D) away (rho for
+  // D >= 90 deg), growing with D: once that exceeds the best, stop this way.
+  auto angular_bound = [&](double d) { return d >= 0.5 * M_PI ? rho : rho * std::sin(std::max(0.0, d)); };
+  // Exact pruning by range: |p_k - q| >= |r_k - rho|, so a run of points all
+  // shorter (longer) than one already too short (long) is skipped in one jump.
+  auto visit = [&](int j, const std::vector<int>& bigger, const std::vector<int>& smaller) {
+    const double d2 = (ref_.xy_m[j] - q).squaredNorm();
+    if (d2 < best) best = d2, best_j = j;
+    const double dr = rg[j] - rho;
+    if (dr < 0.0 && dr * dr > best) return bigger[j];
+    if (dr > 0.0 && dr * dr > best) return smaller[j];
+    return -2;  // plain step
+  };
+  for (int j = start; j < n;) {
+    const double lb = angular_bound(a[j] - phi);
+    if (lb * lb > best) break;
+    const int next = visit(j, up_bigger_, up_smaller_);
+    j = next == -2 ? j + 1 : next;
+  }
+  for (int j = start - 1; j >= 0;) {
+    const double lb = angular_bound(phi - a[j]);
+    if (lb * lb > best) break;
+    const int next = visit(j, down_bigger_, down_smaller_);
+    j = next == -2 ? j - 1 : next;
+  }
+  return best_j;
+}
+
+void ScanMatcher::associate(const ScanPoints& cur, const hal::Pose2& delta, std::vector<Pair>& pairs) const {
+  pairs.clear();
+  const Eigen::Matrix2d R = rotation(delta.yaw_rad);
+  const Eigen::Vector2d t(delta.x_m, delta.y_m);
+  const int segs = static_cast<int>(seg_valid_.size());
+  for (const Eigen::Vector2d& p : cur.xy_m) {
+    const Eigen::Vector2d q = R * p + t;
+    const int j1 = closest_reference(q);
+    if (j1 < 0) continue;
+    // j2: the closer neighbour of j1 whose segment lies on one surface.
+    int s = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (const int cand : {j1 - 1, j1}) {
+      if (cand < 0 || cand >= segs || !seg_valid_[cand]) continue;
+      const int other = cand == j1 ? j1 + 1 : j1 - 1;
+      const double d2 = (ref_.xy_m[other] - q).squaredNorm();
+      if (d2 < best) best = d2, s = cand;
+    }
+    if (s < 0) continue;
+    pairs.push_back({p, seg_normal_[s], seg_offset_m_[s], seg_normal_[s].dot(q) - seg_offset_m_[s]});
+  }
+  // Trimmed ICP: keep the best (1 - trim) share of all valid current points.
+  const auto keep = std::min(
+      pairs.size(), static_cast<std::size_t>(std::ceil((1.0 - config_.trim_fraction) * cur.xy_m.size())));
+  auto by_residual = [](const Pair& l, const Pair& r) { return std::abs(l.residual_m) < std::abs(r.residual_m); };
+  if (keep < pairs.size()) {
+    std::nth_element(pairs.begin(), pairs.begin() + static_cast<std::ptrdiff_t>(keep), pairs.end(), by_residual);
+    pairs.resize(keep);
+  }
+}
+
+double ScanMatcher::cost(const hal::LaserScan& current, const hal::Pose2& delta) const {
+  std::vector<Pair> pairs;
+  associate(scan_to_points(current), delta, pairs);
+  if (pairs.empty()) return std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  for (const Pair& pr : pairs) sum += pr.residual_m * pr.residual_m;
+  return sum / static_cast<double>(pairs.size());
+}
+
+ScanMatchResult ScanMatcher::match(const hal::LaserScan& current, const hal::Pose2& initial_guess) const {
+  ScanMatchResult res;
+  res.delta = initial_guess;
+  res.covariance = Eigen::Matrix3d::Identity() * config_.degenerate_variance;
+  const ScanPoints cur = scan_to_points(current);
+  const auto n_cur = static_cast<double>(cur.xy_m.size());
+  const int min_pts = std::max(3, config_.min_valid_points);
+  if (static_cast<int>(ref_.xy_m.size()) < min_pts || static_cast<int>(cur.xy_m.size()) < min_pts) return res;
+  // Rotation is scaled to metres by the RMS range so that one eigenvalue
+  // ratio compares translation and rotation fairly.
+  double r2 = 0.0;
+  for (const double r : cur.range_m) r2 += r * r;
+  const double L = std::max(1e-3, std::sqrt(r2 / n_cur));
+  const Eigen::Vector3d D(1.0, 1.0, 1.0 / L);  // x = D .* z, z in metres
+  const Eigen::Vector3d z_init(initial_guess.x_m, initial_guess.y_m, initial_guess.yaw_rad * L);
+
+  hal::Pose2 pose = initial_guess;
+  std::vector<Pair> pairs;
+  Eigen::Matrix3d M = Eigen::Matrix3d::Identity(), P = Eigen::Matrix3d::Identity();
+  bool converged = false;
+  int it = 0;
+  while (it < config_.max_iterations && !converged) {
+    ++it;
+    associate(cur, pose, pairs);
+    if (pairs.size() < 3 || static_cast<double>(pairs.size()) < config_.min_inlier_ratio * n_cur) return res;
+    // Gauss-Newton on the point-to-line residuals with R(yaw) linearized:
+    // d(R p)/d yaw = perp(R p).
+    const Eigen::Matrix2d R = rotation(pose.yaw_rad);
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (const Pair& pr : pairs) {
+      const Eigen::Vector3d J(pr.normal.x(), pr.normal.y(), pr.normal.dot(perp(R * pr.p_cur)));
+      H.noalias() += J * J.transpose();
+      g += J * pr.residual_m;
+    }
+    const Eigen::Matrix3d Hz = D.asDiagonal() * H * D.asDiagonal();
+    const Eigen::Vector3d gz = D.cwiseProduct(g);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(Hz);
+    const double lmax = eig.eigenvalues()(2);
+    if (!(lmax > 0.0)) return res;
+    // Degenerate directions, snapped to pure translation or pure rotation so
+    // that "keep the guess along them" means exactly that; P projects them out.
+    P.setIdentity();
+    res.degenerate = false;
+    res.degenerate_direction.setZero();
+    for (int k = 0; k < 3; ++k) {
+      if (eig.eigenvalues()(k) >= config_.degeneracy_eigenvalue_ratio * lmax) continue;
+      const Eigen::Vector3d v = eig.eigenvectors().col(k);
+      Eigen::Vector3d c = v.head<2>().squaredNorm() >= 0.5 ? Eigen::Vector3d(v.x(), v.y(), 0.0) : Eigen::Vector3d::UnitZ();
+      c = P * c;  // orthogonal to the directions already removed
+      if (c.norm() < 1e-6) continue;
+      c.normalize();
+      P -= c * c.transpose();
+      if (!res.degenerate && c.z() == 0.0) res.degenerate_direction = c.head<2>();
+      res.degenerate = true;
+    }
+    // Constrained step: minimize over the observable subspace range(P) only.
+    const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+    M = P * Hz * P + (I - P);
+    const Eigen::Vector3d dz = -M.ldlt().solve(P * gz);
+    if (!dz.allFinite()) return res;
+    Eigen::Vector3d z(pose.x_m + dz.x(), pose.y_m + dz.y(), (pose.yaw_rad + D.z() * dz.z()) * L);
+    z -= (I - P) * (z - z_init);  // along degenerate directions: the initial guess
+    pose = {z.x(), z.y(), z.z() / L};
+    converged = dz.head<2>().norm() < config_.converge_translation_m &&
+                std::abs(D.z() * dz.z()) < config_.converge_rotation_rad;
+  }
+  res.iterations = it;
+  if (!converged) return res;
+  associate(cur, pose, pairs);
+  if (pairs.size() < 3) return res;
+  double sum2 = 0.0;
+  for (const Pair& pr : pairs) sum2 += pr.residual_m * pr.residual_m;
+  res.inlier_ratio = static_cast<double>(pairs.size()) / n_cur;
+  res.rmse_m = std::sqrt(sum2 / static_cast<double>(pairs.size()));
+  if (res.inlier_ratio < config_.min_inlier_ratio) return res;
+  // Observable block: sigma^2 (P Hz P)^+ = sigma^2 (M^-1 - (I - P)), back in
+  // (x, y, yaw) units; degenerate block: the configured large variance.
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  const double sigma2 = sum2 / std::max(1.0, static_cast<double>(pairs.size()) - 3.0);
+  const Eigen::Matrix3d cov_z = sigma2 * (M.inverse() - (I - P));
+  res.covariance = D.asDiagonal() * cov_z * D.asDiagonal() + config_.degenerate_variance * (I - P);
+  res.converged = true;
+  pose.yaw_rad = std::remainder(pose.yaw_rad, 2.0 * M_PI);
+  res.delta = pose;
+  return res;
+}
+
+ScanMatchResult match_scans(const hal::LaserScan& reference, const hal::LaserScan& current,
+                            const hal::Pose2& initial_guess, const ScanMatcherConfig& config) {
+  ScanMatcher matcher(config);
+  matcher.set_reference(reference);
+  return matcher.match(current, initial_guess);
+}
+
+}  // namespace aimbot::stack
