@@ -7,3 +7,10 @@ target_compile_definitions(bench_sim PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_D
 aimbot_warnings(bench_sim)
 add_test(NAME benchmark.sim COMMAND bench_sim)
 set_tests_properties(benchmark.sim PROPERTIES LABELS benchmark)
+
+add_executable(bench_scan_matcher bench_scan_matcher.cpp)
+target_link_libraries(bench_scan_matcher PRIVATE aimbot_stack_scan_matching aimbot_sim benchmark::benchmark)
+target_compile_definitions(bench_scan_matcher PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+aimbot_warnings(bench_scan_matcher)
+add_test(NAME benchmark.scan_matcher COMMAND bench_scan_matcher)
+set_tests_properties(benchmark.scan_matcher PROPERTIES LABELS benchmark)

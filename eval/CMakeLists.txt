@@ -4,6 +4,8 @@ add_library(aimbot_eval
   src/trajectory_metrics.cpp
   src/metrics_report.cpp
   src/report.cpp
+  src/slam_benchmark.cpp
+  src/map_metrics.cpp
 )
 target_include_directories(aimbot_eval PUBLIC include)
 target_link_libraries(aimbot_eval

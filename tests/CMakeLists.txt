@@ -50,3 +50,26 @@ add_test(NAME layering.check_catches_a_violation
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/tests/fixtures/layering_bad -DBINARY_DIR=${CMAKE_BINARY_DIR}/no_such_dir
           -P ${CMAKE_SOURCE_DIR}/tests/check_layering.cmake)
 set_tests_properties(layering.check_catches_a_violation PROPERTIES WILL_FAIL TRUE)
+
+aimbot_test(test_scan_matcher test_scan_matcher.cpp)
+target_link_libraries(test_scan_matcher PRIVATE aimbot_stack_scan_matching aimbot_sim)
+
+aimbot_test(test_pose_graph test_pose_graph.cpp)
+target_link_libraries(test_pose_graph PRIVATE aimbot_stack_slam)
+
+aimbot_test(test_laser_log test_laser_log.cpp test_rosbag_log.cpp)
+target_link_libraries(test_laser_log PRIVATE aimbot_io)
+find_package(ZLIB)
+if(ZLIB_FOUND)
+  target_compile_definitions(test_laser_log PRIVATE AIMBOT_TEST_HAVE_ZLIB)
+  target_link_libraries(test_laser_log PRIVATE ZLIB::ZLIB)
+endif()
+
+aimbot_test(test_slam_benchmark test_slam_benchmark.cpp)
+target_link_libraries(test_slam_benchmark PRIVATE aimbot_eval aimbot_io aimbot_tools)
+
+aimbot_test(test_pose_ekf test_pose_ekf.cpp)
+target_link_libraries(test_pose_ekf PRIVATE aimbot_stack_estimation aimbot_stack_odometry aimbot_stack_scan_matching aimbot_sim aimbot_tools)
+
+aimbot_test(test_amcl test_amcl.cpp)
+target_link_libraries(test_amcl PRIVATE aimbot_stack_localization aimbot_stack_odometry aimbot_sim aimbot_tools)

@@ -9,6 +9,7 @@ PACKAGES=(
   build-essential cmake pkg-config ccache
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
   libopencv-dev libembree-dev libbullet-dev libsdformat-dev liburdfdom-dev libtinyobjloader-dev
+  librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

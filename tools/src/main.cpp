@@ -15,6 +15,8 @@
 #include "aimbot/sim/world_generator.hpp"
 #include "commands.hpp"
 #include "run_scenario.hpp"
+#include "slam_command.hpp"
+#include "slam_eval_command.hpp"
 
 namespace {
 
@@ -26,7 +28,9 @@ const char* kUsage =
     "  aimbot run SCENARIO.yaml --out DIR [--seed N]\n"
     "  aimbot sense WORLD.sdf --pose X Y YAW_DEG --out DIR [--pan DEG] [--tilt DEG] [--seed N]\n"
     "  aimbot world export WORLD.sdf --out DIR [--resolution M] [--spacing M]\n"
-    "  aimbot world generate --seed N --out FILE.sdf\n";
+    "  aimbot world generate --seed N --out FILE.sdf\n"
+    "  aimbot slam LOG.bag|LOG.clf --out DIR [--no-odometry] [--no-loop-closure]\n"
+    "  aimbot slam-eval TRAJECTORY.tum RELATIONS\n";
 
 struct Args {
   std::vector<std::string> positional;
@@ -120,6 +124,23 @@ int cmd_sense(int argc, char** argv) {
   return 0;
 }
 
+int cmd_slam(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--no-odometry", 0}, {"--no-loop-closure", 0}});
+  if (a.positional.size() != 1) throw InputError("command line: slam takes one LOG (ROS 1 bag or CARMEN log)");
+  aimbot::tools::SlamCommandOptions o;
+  o.log_path = a.positional[0];
+  o.out_dir = a.need("--out");
+  o.use_odometry = a.flag("--no-odometry") == nullptr;
+  o.loop_closure = a.flag("--no-loop-closure") == nullptr;
+  return aimbot::tools::slam_command(o);
+}
+
+int cmd_slam_eval(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {});
+  if (a.positional.size() != 2) throw InputError("command line: slam-eval takes TRAJECTORY.tum RELATIONS");
+  return aimbot::tools::slam_eval_command(a.positional[0], a.positional[1]);
+}
+
 int cmd_world(int argc, char** argv) {
   if (argc < 3) throw InputError("command line: world needs 'export' or 'generate'");
   const std::string sub = argv[2];
@@ -161,6 +182,8 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmd_run(argc, argv);
     if (cmd == "sense") return cmd_sense(argc, argv);
     if (cmd == "world") return cmd_world(argc, argv);
+    if (cmd == "slam") return cmd_slam(argc, argv);
+    if (cmd == "slam-eval") return cmd_slam_eval(argc, argv);
     std::fprintf(stderr, "aimbot: error: unknown command '%s' (see aimbot --help)\n", cmd.c_str());
     return 2;
   } catch (const InputError& e) {

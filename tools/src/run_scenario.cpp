@@ -11,7 +11,9 @@
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/io/tum.hpp"
 #include "aimbot/sim/groundtruth.hpp"
+#include "aimbot/stack/graph_slam.hpp"
 #include "aimbot/stack/wheel_odometry.hpp"
+#include "aimbot/eval/map_metrics.hpp"
 #include "drive_controller.hpp"
 #include "frame_io.hpp"
 #include "sensor_digest.hpp"
@@ -40,6 +42,16 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   simulator.pan_tilt().command(sc.capture.pan_deg * deg, sc.capture.tilt_deg * deg);
 
   std::vector<hal::StampedPose> truth, odom, camera_truth;
+  std::unique_ptr<stack::GraphSlam> slam;
+  stack::WheelOdometry slam_odometry({robot.wheel_radius_m, robot.track_m, config.drive.encoder_counts_per_rev});
+  const Eigen::Isometry3d& T_bl = robot.T_base_laser;
+  const hal::Pose2 T_base_laser{T_bl.translation().x(), T_bl.translation().y(),
+                                std::atan2(T_bl.linear()(1, 0), T_bl.linear()(0, 0))};
+  if (sc.slam.enabled) {
+    stack::GraphSlamOptions so;
+    so.loop_closure = sc.slam.loop_closure;
+    slam = std::make_unique<stack::GraphSlam>(so);
+  }
   SensorDigest digest;
   FrameWriter frames(opt.out_dir + "/frames", sc.capture.save_frames);
   std::size_t waypoint = 0;
@@ -79,7 +91,15 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     }
     simulator.step();
     digest.add(simulator.drive_base().ticks());
-    if (auto scan = simulator.laser().take_scan()) digest.add(*scan);
+    if (auto scan = simulator.laser().take_scan()) {
+      digest.add(*scan);
+      if (slam) {
+        // The stack's view: the scan and the wheel odometry at its stamp.
+        const hal::Pose2 odom_now = slam_odometry.update(simulator.drive_base().ticks());
+        slam->add_scan(*scan, T_base_laser,
+                       sc.slam.use_odometry ? std::optional<hal::Pose2>(odom_now) : std::nullopt);
+      }
+    }
     if (auto imu = simulator.imu().take_sample()) digest.add(*imu);
     if (auto frame = simulator.camera().take_frame()) {
       digest.add(*frame);
@@ -113,18 +133,35 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   // The digest as two exact 32-bit halves (JSON numbers are doubles).
   report.set("sensor_digest_hi", static_cast<double>(digest.value() >> 32));
   report.set("sensor_digest_lo", static_cast<double>(digest.value() & 0xFFFFFFFFu));
+  // Ground-truth map at the LiDAR's height (evaluation only).
+  const hal::OccupancyGrid grid = sim::occupancy_slice(simulator.scene(), robot.T_footprint_laser().translation().z(), 0.05);
+  io::write_map(grid, opt.out_dir + "/groundtruth_map.yaml");
+  std::vector<eval::TrajectoryLayer> slam_layers;
+  if (slam) {
+    slam->finish();
+    const auto est = slam->trajectory();
+    io::write_tum(opt.out_dir + "/slam_trajectory.tum", est);
+    const hal::OccupancyGrid slam_map = slam->map();
+    io::write_map(slam_map, opt.out_dir + "/slam_map.yaml");
+    // Scans (25 Hz) and truth (10 Hz) share a stamp every 0.2 s.
+    const eval::AteResult ate = eval::ate_se2(eval::associate(truth, est, 1e-6));
+    report.set("slam_ate_se2_m", ate.rmse_m);
+    report.set("slam_ate_max_m", ate.max_m);
+    report.set("slam_map_iou", eval::map_iou(grid, slam_map, ate.T_ref_est));
+    report.set("slam_loop_closures", static_cast<double>(slam->stats().loop_closures));
+    report.set("slam_local_fallbacks", static_cast<double>(slam->stats().local_fallbacks));
+    slam_layers.push_back({"graph SLAM (aligned)", eval::transform(ate.T_ref_est, est), {30, 60, 220}});
+  }
   for (const CriterionSpec& c : sc.criteria) report.criteria.push_back({c.metric, c.op, c.threshold, 0.0, false});
   eval::evaluate_criteria(report, sc.path);
 
-  // Report: ground-truth map with both trajectories. Odometry lives in the
+  // Report: ground-truth map with the trajectories. Odometry lives in the
   // odom frame; the drawing puts it at the start pose to overlay the truth.
-  const hal::OccupancyGrid grid = sim::occupancy_slice(simulator.scene(), robot.T_footprint_laser().translation().z(), 0.05);
-  io::write_map(grid, opt.out_dir + "/groundtruth_map.yaml");
   const Eigen::Isometry3d T_world_odom = truth.front().T;
-  eval::render_map_png(grid,
-                       {{"ground truth", truth, {20, 140, 40}},
-                        {"wheel odometry", eval::transform(T_world_odom, odom), {210, 40, 40}}},
-                       opt.out_dir + "/trajectories.png");
+  std::vector<eval::TrajectoryLayer> layers = {{"ground truth", truth, {20, 140, 40}},
+                                               {"wheel odometry", eval::transform(T_world_odom, odom), {210, 40, 40}}};
+  layers.insert(layers.end(), slam_layers.begin(), slam_layers.end());
+  eval::render_map_png(grid, layers, opt.out_dir + "/trajectories.png");
   eval::write_metrics_json(report, opt.out_dir + "/metrics.json");
   eval::write_report_html(opt.out_dir + "/report.html", report, {"trajectories.png"}, "AIMBot scenario: " + sc.name);
   return report;

@@ -127,6 +127,10 @@ Scenario load_scenario(const std::string& path) {
   read_camera(sensors.child("camera"), s.sim.camera, s.sim.camera_rate_hz, s.capture);
   read_imu(sensors.child("imu"), s.sim.imu);
   read_base(y.child("base"), s.sim.drive);
+  const CheckedYaml slam = y.child("slam");
+  s.slam.enabled = slam.boolean("enabled", false);
+  s.slam.use_odometry = slam.boolean("use_odometry", true);
+  s.slam.loop_closure = slam.boolean("loop_closure", true);
 
   for (const CheckedYaml& o : y.child_list("obstacles")) {
     sim::MovingObstacle m;

@@ -35,6 +35,13 @@ struct CriterionSpec {
   double threshold = 0.0;
 };
 
+// Runs the graph SLAM stack on the simulated scans and wheel odometry.
+struct SlamRun {
+  bool enabled = false;
+  bool use_odometry = true;
+  bool loop_closure = true;
+};
+
 struct Scenario {
   std::string path;
   std::string name;
@@ -46,6 +53,7 @@ struct Scenario {
   sim::SimConfig sim;
   DriveScript drive;
   CameraCapture capture;
+  SlamRun slam;
   std::vector<sim::MovingObstacle> obstacles;
   std::vector<CriterionSpec> criteria;
 };

@@ -1,3 +1,4 @@
+// Point-to-line ICP; the header gives the method, frames, units and failure modes.
 #include "aimbot/stack/scan_matcher.hpp"
 
 #include <algorithm>
@@ -39,35 +40,14 @@ Eigen::Vector2d fit_line(const std::vector<Eigen::Vector2d>& points, int lo, int
   return n;
 }
 
-}  // namespace
-
-ScanPoints scan_to_points(const hal::LaserScan& scan) {
-  ScanPoints out;
-  const std::size_t n = scan.ranges_m.size();
-  const double a0 = scan.angle_min_rad, da = scan.angle_increment_rad;
-  // Inconsistent geometry yields no points rather than garbage bearings.
-  if (n == 0 || !std::isfinite(a0) || !std::isfinite(da) || (n > 1 && da == 0.0)) return out;
-  const double rmin = std::isfinite(scan.range_min_m) ? std::max(0.0f, scan.range_min_m) : 0.0;
-  const double rmax = scan.range_max_m;  // NaN compares false: every beam dropped
-  out.xy_m.reserve(n);
-  out.bearing_rad.reserve(n);
-  out.range_m.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = scan.ranges_m[i];
-    // REP-117: NaN is invalid, +inf is "nothing within range"; neither is a point.
-    if (!std::isfinite(r) || !(r >= rmin && r <= rmax) || r <= 0.0) continue;
-    const double a = a0 + static_cast<double>(i) * da;
-    out.xy_m.emplace_back(r * std::cos(a), r * std::sin(a));
-    out.bearing_rad.push_back(a);
-    out.range_m.push_back(r);
-  }
-  if (da < 0.0) {  // the search needs increasing bearings
-    std::reverse(out.xy_m.begin(), out.xy_m.end());
-    std::reverse(out.bearing_rad.begin(), out.bearing_rad.end());
-    std::reverse(out.range_m.begin(), out.range_m.end());
-  }
-  return out;
+// A cheap strictly increasing function of atan2(y, x) on (-pi, pi] with
+// values in (-2, 2] ("diamond angle"): orders bearings without trigonometry.
+double pseudo_angle(const Eigen::Vector2d& v) {
+  const double t = v.y() / (std::abs(v.x()) + std::abs(v.y()) + 1e-300);
+  return v.x() >= 0.0 ? t : (v.y() >= 0.0 ? 2.0 - t : -2.0 - t);
 }
+
+}  // namespace
 
 ScanMatcher::ScanMatcher(const ScanMatcherConfig& config) : config_(config) {}
 
@@ -79,19 +59,22 @@ void ScanMatcher::set_reference(const hal::LaserScan& reference) {
   seg_normal_.assign(segs, Eigen::Vector2d::UnitX());
   seg_offset_m_.assign(segs, 0.0);
   seg_valid_.assign(segs, 0);
-  auto connected = [&](int k) { return (p[k + 1] - p[k]).norm() <= config_.max_segment_length_m; };
+  const double max_len2 = config_.max_segment_length_m * config_.max_segment_length_m;
+  for (int s = 0; s < segs; ++s) seg_valid_[s] = (p[s + 1] - p[s]).squaredNorm() <= max_len2;
+  auto connected = [&](int k) { return seg_valid_[k] != 0; };
+  const double fit_r2 = config_.line_fit_radius_m * config_.line_fit_radius_m;
   for (int s = 0; s < segs; ++s) {
     if (!connected(s)) continue;
-    seg_valid_[s] = 1;
     // Grow the fit window along the surface while it stays connected and
     // near the segment: averages range noise without crossing gaps.
     const Eigen::Vector2d mid = 0.5 * (p[s] + p[s + 1]);
-    const double r = config_.line_fit_radius_m;
     int lo = s, hi = s + 1;
-    while (lo > 0 && connected(lo - 1) && (p[lo - 1] - mid).norm() <= r) --lo;
-    while (hi + 1 < n && connected(hi) && (p[hi + 1] - mid).norm() <= r) ++hi;
+    while (lo > 0 && connected(lo - 1) && (p[lo - 1] - mid).squaredNorm() <= fit_r2) --lo;
+    while (hi + 1 < n && connected(hi) && (p[hi + 1] - mid).squaredNorm() <= fit_r2) ++hi;
     seg_normal_[s] = fit_line(p, lo, hi, seg_offset_m_[s]);
   }
+  ref_pseudo_angle_.resize(n);
+  for (int i = 0; i < n; ++i) ref_pseudo_angle_[i] = pseudo_angle(p[i]);
   // Censi's jump tables, each built in amortized O(n) by following the
   // tables already built (like a "next greater element" chain).
   const auto& rg = ref_.range_m;
@@ -128,34 +111,43 @@ int ScanMatcher::closest_reference(const Eigen::Vector2d& q) const {
     }
     return best_j;
   }
-  const double rho = q.norm(), phi = std::atan2(q.y(), q.x());
-  const auto& a = ref_.bearing_rad;
+  const double rho2 = q.squaredNorm();
   const auto& rg = ref_.range_m;
-  const int start = static_cast<int>(std::lower_bound(a.begin(), a.end(), phi) - a.begin());
-  // A point at bearing offset D from q is at least rho*sin(D) away (rho for
-  // D >= 90 deg), growing with D: once that exceeds the best, stop this way.
-  auto angular_bound = [&](double d) { return d >= 0.5 * M_PI ? rho : rho * std::sin(std::max(0.0, d)); };
-  // Exact pruning by range: |p_k - q| >= |r_k - rho|, so a run of points all
-  // shorter (longer) than one already too short (long) is skipped in one jump.
-  auto visit = [&](int j, const std::vector<int>& bigger, const std::vector<int>& smaller) {
-    const double d2 = (ref_.xy_m[j] - q).squaredNorm();
-    if (d2 < best) best = d2, best_j = j;
-    const double dr = rg[j] - rho;
-    if (dr < 0.0 && dr * dr > best) return bigger[j];
-    if (dr > 0.0 && dr * dr > best) return smaller[j];
-    return -2;  // plain step
-  };
-  for (int j = start; j < n;) {
-    const double lb = angular_bound(a[j] - phi);
-    if (lb * lb > best) break;
-    const int next = visit(j, up_bigger_, up_smaller_);
-    j = next == -2 ? j + 1 : next;
-  }
-  for (int j = start - 1; j >= 0;) {
-    const double lb = angular_bound(phi - a[j]);
-    if (lb * lb > best) break;
-    const int next = visit(j, down_bigger_, down_smaller_);
-    j = next == -2 ? j - 1 : next;
+  const auto& pa = ref_pseudo_angle_;
+  const int start = static_cast<int>(std::lower_bound(pa.begin(), pa.end(), pseudo_angle(q)) - pa.begin());
+  // Walk up, then down, from the bearing of q; past an end the walk wraps
+  // around so 360-degree scans have no blind seam. Two exact prunings:
+  //  - a point at bearing offset D (in the walk direction) from q is at least
+  //    |q| sin D away, |q| for D >= 90 deg, growing with D: once that exceeds
+  //    the best, nothing further this way can win. With sin D = (q x p)/(|q||p|)
+  //    and cos D ~ q . p it costs no trigonometry. Points on the other side
+  //    of q (D < 0, only near the start when rounding misplaced it) never stop
+  //    a walk, so the start need not be exact;
+  //  - |p_k - q| >= |r_k - |q||, so a run of points all shorter (longer) than
+  //    one already too short (too long) is skipped in one jump (Censi 2008).
+  const double rho = std::sqrt(rho2);
+  for (const int dir : {+1, -1}) {
+    const std::vector<int>& bigger = dir > 0 ? up_bigger_ : down_bigger_;
+    const std::vector<int>& smaller = dir > 0 ? up_smaller_ : down_smaller_;
+    int j = dir > 0 ? start : start - 1;
+    bool wrapped = false;
+    while (true) {
+      if (j >= n || j < 0) {
+        if (wrapped) break;
+        wrapped = true;
+        j = dir > 0 ? 0 : n - 1;
+      }
+      if (wrapped && (dir > 0 ? j >= start : j < start)) break;
+      const Eigen::Vector2d& p = ref_.xy_m[j];
+      const double cross = dir * (q.x() * p.y() - q.y() * p.x());
+      if (q.dot(p) > 0.0 ? cross >= 0.0 && cross * cross > best * rg[j] * rg[j] : rho2 > best) break;
+      const double d2 = (p - q).squaredNorm();
+      if (d2 < best) best = d2, best_j = j;
+      const double dr = rg[j] - rho;
+      if (dr < 0.0 && dr * dr > best) j = bigger[j];
+      else if (dr > 0.0 && dr * dr > best) j = smaller[j];
+      else j += dir;
+    }
   }
   return best_j;
 }
@@ -193,7 +185,9 @@ void ScanMatcher::associate(const ScanPoints& cur, const hal::Pose2& delta, std:
 
 double ScanMatcher::cost(const hal::LaserScan& current, const hal::Pose2& delta) const {
   std::vector<Pair> pairs;
-  associate(scan_to_points(current), delta, pairs);
+  const ScanPoints cur = scan_to_points(current);
+  const auto min_pts = static_cast<std::size_t>(std::max(3, config_.min_valid_points));
+  if (ref_.xy_m.size() >= min_pts && cur.xy_m.size() >= min_pts) associate(cur, delta, pairs);
   if (pairs.empty()) return std::numeric_limits<double>::infinity();
   double sum = 0.0;
   for (const Pair& pr : pairs) sum += pr.residual_m * pr.residual_m;
@@ -215,14 +209,14 @@ ScanMatchResult ScanMatcher::match(const hal::LaserScan& current, const hal::Pos
   const double L = std::max(1e-3, std::sqrt(r2 / n_cur));
   const Eigen::Vector3d D(1.0, 1.0, 1.0 / L);  // x = D .* z, z in metres
   const Eigen::Vector3d z_init(initial_guess.x_m, initial_guess.y_m, initial_guess.yaw_rad * L);
-
   hal::Pose2 pose = initial_guess;
+  Eigen::Vector3d z_prev1 = z_init, z_prev2 = z_init;  // the last two estimates
   std::vector<Pair> pairs;
   Eigen::Matrix3d M = Eigen::Matrix3d::Identity(), P = Eigen::Matrix3d::Identity();
   bool converged = false;
   int it = 0;
   while (it < config_.max_iterations && !converged) {
-    ++it;
+    res.iterations = ++it;
     associate(cur, pose, pairs);
     if (pairs.size() < 3 || static_cast<double>(pairs.size()) < config_.min_inlier_ratio * n_cur) return res;
     // Gauss-Newton on the point-to-line residuals with R(yaw) linearized:
@@ -262,12 +256,19 @@ ScanMatchResult ScanMatcher::match(const hal::LaserScan& current, const hal::Pos
     const Eigen::Vector3d dz = -M.ldlt().solve(P * gz);
     if (!dz.allFinite()) return res;
     Eigen::Vector3d z(pose.x_m + dz.x(), pose.y_m + dz.y(), (pose.yaw_rad + D.z() * dz.z()) * L);
+    auto near = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      return (a - b).head<2>().norm() < config_.converge_translation_m &&
+             std::abs(D.z() * (a - b).z()) < config_.converge_rotation_rad;
+    };
+    converged = near(z, z_prev1);
+    // Two correspondence sets can alternate forever, bouncing between two
+    // nearby poses (csm calls it a loop): stop half-way between them.
+    if (!converged && it >= 2 && near(z, z_prev2)) z = 0.5 * (z + z_prev1), converged = true;
     z -= (I - P) * (z - z_init);  // along degenerate directions: the initial guess
+    z_prev2 = z_prev1;
+    z_prev1 = z;
     pose = {z.x(), z.y(), z.z() / L};
-    converged = dz.head<2>().norm() < config_.converge_translation_m &&
-                std::abs(D.z() * dz.z()) < config_.converge_rotation_rad;
   }
-  res.iterations = it;
   if (!converged) return res;
   associate(cur, pose, pairs);
   if (pairs.size() < 3) return res;

@@ -22,6 +22,16 @@
 // beams. The closest point comes from Censi's exact search over the scan order
 // with jump tables; `CorrespondenceSearch::kExhaustive` is the O(N*M) oracle.
 //
+// Solver: each iteration re-associates at the current estimate, drops the
+// worst `trim_fraction` of residuals and takes one Gauss-Newton step (yaw
+// linearized), until the step is below the convergence thresholds.
+// Degeneracy: J^T J is eigen-decomposed with yaw scaled to metres by the RMS
+// range; a direction whose eigenvalue is below `degeneracy_eigenvalue_ratio`
+// times the largest is snapped to pure translation (or pure rotation), left
+// out of the step and held at the initial guess, and reported. In a straight
+// featureless corridor this is the corridor axis: the matcher keeps the
+// odometry advance instead of inventing (or zeroing) motion along it.
+//
 // Failure: never throws on data. Scans with too few valid beams (NaN, inf,
 // outside [range_min, range_max], zero beams, inconsistent fields), too few
 // inliers or no convergence give converged = false and delta = initial guess.
@@ -81,8 +91,8 @@ struct ScanMatchResult {
   Eigen::Vector2d degenerate_direction = Eigen::Vector2d::Zero();
 };
 
-// The valid beams of a scan as points in its laser frame, in increasing
-// bearing order (a scan with a negative increment is reversed).
+// The valid beams of a scan as points in its laser frame, sorted by bearing
+// in [-pi, pi] (a negative increment or a span across the seam is reordered).
 struct ScanPoints {
   std::vector<Eigen::Vector2d> xy_m;
   std::vector<double> bearing_rad;
@@ -100,9 +110,14 @@ class ScanMatcher {
   ScanMatchResult match(const hal::LaserScan& current, const hal::Pose2& initial_guess) const;
   // The cost ICP minimizes, at `delta` with correspondences found there: mean
   // squared point-to-line residual of the kept (trimmed) pairs; +inf when
-  // there are none. Exposed so tests can compare with a brute-force search.
+  // there are none or a scan has too few valid points. Exposed so tests can
+  // compare with a brute-force search.
   double cost(const hal::LaserScan& current, const hal::Pose2& delta) const;
 
+  // Index into reference_points() of the point closest to q (reference
+  // frame) if within max_correspondence_dist_m, else -1.
+  int closest_reference(const Eigen::Vector2d& q) const;
+  const ScanPoints& reference_points() const { return ref_; }
   const ScanMatcherConfig& config() const { return config_; }
 
  private:
@@ -114,8 +129,6 @@ class ScanMatcher {
   };
   // Fills `pairs` with the kept (trimmed) correspondences at `delta`.
   void associate(const ScanPoints& cur, const hal::Pose2& delta, std::vector<Pair>& pairs) const;
-  // Index of the reference point closest to q within the gate, or -1.
-  int closest_reference(const Eigen::Vector2d& q) const;
 
   ScanMatcherConfig config_;
   ScanPoints ref_;
@@ -124,6 +137,7 @@ class ScanMatcher {
   std::vector<Eigen::Vector2d> seg_normal_;
   std::vector<double> seg_offset_m_;
   std::vector<char> seg_valid_;
+  std::vector<double> ref_pseudo_angle_;  // increasing, orders the walk's start
   // Censi's jump tables: next index up/down with a larger/smaller range.
   std::vector<int> up_bigger_, up_smaller_, down_bigger_, down_smaller_;
 };

@@ -1,0 +1,43 @@
+#include "aimbot/eval/map_metrics.hpp"
+
+#include <cmath>
+
+namespace aimbot::eval {
+namespace {
+
+int lookup(const hal::OccupancyGrid& g, const Eigen::Vector2d& p, int dc = 0, int dr = 0) {
+  const int c = static_cast<int>(std::floor((p.x() - g.origin.x_m) / g.resolution_m)) + dc;
+  const int r = static_cast<int>(std::floor((p.y() - g.origin.y_m) / g.resolution_m)) + dr;
+  if (c < 0 || r < 0 || c >= g.width || r >= g.height) return -1;
+  return g.at(c, r);
+}
+
+int label(int v) { return v < 0 ? -1 : (v >= 65 ? 100 : (v <= 25 ? 0 : -1)); }
+
+}  // namespace
+
+double map_iou(const hal::OccupancyGrid& truth, const hal::OccupancyGrid& est, const Eigen::Isometry3d& T_truth_est,
+               int tol) {
+  // Grid origins are planar poses with yaw 0 in our writers; origin yaw is ignored.
+  const Eigen::Isometry3d T_est_truth = T_truth_est.inverse();
+  double inter = 0, uni = 0;
+  for (int r = 0; r < truth.height; ++r)
+    for (int c = 0; c < truth.width; ++c) {
+      const int t = label(truth.at(c, r));
+      const Eigen::Vector3d p_truth(truth.origin.x_m + (c + 0.5) * truth.resolution_m,
+                                    truth.origin.y_m + (r + 0.5) * truth.resolution_m, 0.0);
+      const Eigen::Vector2d p_est = (T_est_truth * p_truth).head<2>();
+      const int e = label(lookup(est, p_est));
+      if (t < 0 && e < 0) continue;
+      uni += 1;
+      if (t < 0 || e < 0) continue;
+      bool agree = t == e;
+      if (!agree && t == 100)
+        for (int dr = -tol; dr <= tol && !agree; ++dr)
+          for (int dc = -tol; dc <= tol && !agree; ++dc) agree = label(lookup(est, p_est, dc, dr)) == 100;
+      if (agree) inter += 1;
+    }
+  return uni > 0 ? inter / uni : 0.0;
+}
+
+}  // namespace aimbot::eval

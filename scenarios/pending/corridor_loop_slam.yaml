@@ -1,0 +1,22 @@
+# Graph SLAM on the corridor loop (issue 3): scan matching against submaps,
+# odometry edges through the featureless corridors, loop closure at the end.
+name: corridor_loop_slam
+description: Full corridor loop with graph SLAM on the simulated LiDAR and wheel odometry.
+world: ../../worlds/corridor_loop.sdf
+seed: 1
+duration_s: 400
+start: {x_m: 4.0, y_m: 1.0, yaw_deg: 0}
+drive:
+  speed_mps: 0.5
+  waypoints: [[29.0, 1.0], [29.0, 11.5], [1.0, 11.5], [1.0, 1.0], [6.0, 1.0]]
+base:
+  slip_std: 0.01
+  right_wheel_radius_scale: 1.002
+sensors:
+  camera: {enabled: false}
+slam: {enabled: true}
+criteria:
+  - {metric: drive_completed, op: "==", threshold: 1}
+  - {metric: slam_ate_se2_m, op: "<=", threshold: 0.05}
+  - {metric: slam_map_iou, op: ">=", threshold: 0.90}
+  - {metric: slam_loop_closures, op: ">=", threshold: 1}

@@ -1,0 +1,11 @@
+# Graph SLAM: pose graph back end, probability grids, correlative scan
+# matching against submaps, loop closure, occupancy map output.
+add_library(aimbot_stack_slam
+  src/pose_graph.cpp
+  src/probability_grid.cpp
+  src/correlative_matcher.cpp
+  src/graph_slam.cpp
+)
+target_include_directories(aimbot_stack_slam PUBLIC include)
+target_link_libraries(aimbot_stack_slam PUBLIC aimbot_hal Eigen3::Eigen)
+aimbot_warnings(aimbot_stack_slam)

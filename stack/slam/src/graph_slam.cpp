@@ -1,0 +1,240 @@
+#include "aimbot/stack/graph_slam.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace aimbot::stack {
+
+struct GraphSlam::Submap {
+  int anchor = 0;  // node whose frame the grid lives in
+  ProbabilityGrid grid;
+  int keyframes = 0;
+  bool finished = false;
+  std::vector<int> nodes;
+  Eigen::Vector2d centre_sum = Eigen::Vector2d::Zero();  // of node positions in the anchor frame
+  std::unique_ptr<LikelihoodField> fine, coarse;
+  bool dirty = true;
+  explicit Submap(double res) : grid(res) {}
+  // Fine and max-pooled fields, rebuilt after the grid changed.
+  void update_fields(double sigma) {
+    if (!dirty && fine) return;
+    fine = std::make_unique<LikelihoodField>(grid, sigma);
+    coarse = std::make_unique<LikelihoodField>(fine->max_pooled(4));
+    dirty = false;
+  }
+};
+
+namespace {
+
+Eigen::Vector2d apply(const hal::Pose2& T, const Eigen::Vector2d& p) {
+  const double c = std::cos(T.yaw_rad), s = std::sin(T.yaw_rad);
+  return {c * p.x() - s * p.y() + T.x_m, s * p.x() + c * p.y() + T.y_m};
+}
+
+std::vector<Eigen::Vector2d> transformed(const hal::Pose2& T, const std::vector<Eigen::Vector2d>& pts) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(pts.size());
+  for (const auto& p : pts) out.push_back(apply(T, p));
+  return out;
+}
+
+// Keeps one point per cell of `cell_m` (the first seen): evenly weighted
+// matching instead of near walls dominating.
+std::vector<Eigen::Vector2d> thin(const std::vector<Eigen::Vector2d>& pts, double cell_m) {
+  std::vector<Eigen::Vector2d> out;
+  std::vector<std::pair<long long, long long>> seen;
+  out.reserve(pts.size());
+  for (const auto& p : pts) {
+    const std::pair<long long, long long> key(static_cast<long long>(std::floor(p.x() / cell_m)),
+                                              static_cast<long long>(std::floor(p.y() / cell_m)));
+    bool dup = false;
+    // Scan points are ordered by bearing: duplicates are neighbours.
+    for (std::size_t k = seen.size() >= 4 ? seen.size() - 4 : 0; k < seen.size(); ++k) dup |= seen[k] == key;
+    if (dup) continue;
+    seen.push_back(key);
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+void scan_points_in_base(const hal::LaserScan& scan, const hal::Pose2& T_base_laser, double max_range_m,
+                         std::vector<Eigen::Vector2d>& points, std::vector<Eigen::Vector2d>& no_returns) {
+  points.clear();
+  no_returns.clear();
+  const double rmax = std::min<double>(max_range_m, scan.range_max_m > 0 ? scan.range_max_m : max_range_m);
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double r = scan.ranges_m[i];
+    const double a = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    if (std::isfinite(r) && r >= scan.range_min_m && r < rmax) points.push_back(apply(T_base_laser, r * dir));
+    else if (std::isinf(r) && r > 0) no_returns.push_back(apply(T_base_laser, rmax * dir));
+  }
+}
+
+GraphSlam::GraphSlam(const GraphSlamOptions& options) : options_(options) {}
+GraphSlam::~GraphSlam() = default;
+
+void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_laser, const std::optional<hal::Pose2>& odom) {
+  ++stats_.scans;
+  ScanRecord rec;
+  rec.stamp = scan.stamp;
+  scan_points_in_base(scan, T_base_laser, options_.max_range_m, rec.points, rec.no_returns);
+  if (rec.points.size() < 10) {
+    ++stats_.skipped_scans;
+    return;
+  }
+  // Prediction: odometry increment, or with no odometry the last increment
+  // per scan (never a velocity from stamp differences: stamps come in bursts).
+  hal::Pose2 increment = last_increment_;
+  if (odom && last_odom_) increment = between(*last_odom_, *odom);
+  const hal::Pose2 predicted = scans_.empty() ? hal::Pose2{} : compose(last_pose_, increment);
+
+  hal::Pose2 T_map_scan = predicted;
+  MatchResult local;
+  int matched = -1;
+  const std::vector<Eigen::Vector2d> match_points = thin(rec.points, options_.resolution_m);
+  if (!active_.empty()) {
+    matched = active_.front();
+    Submap& sm = *submaps_[static_cast<std::size_t>(matched)];
+    const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
+    sm.update_fields(options_.likelihood_sigma_m);
+    local = match_scan_wide(*sm.fine, *sm.coarse, match_points, between(T_map_anchor, predicted), options_.local_window,
+                            options_.local_candidates, options_.local_translation_weight, options_.local_rotation_weight,
+                            options_.local_prior_info);
+    if (local.ok && local.score >= options_.min_local_score) T_map_scan = compose(T_map_anchor, local.pose);
+    else { ++stats_.local_fallbacks; local.ok = false; }
+  }
+  if (!scans_.empty()) last_increment_ = between(last_pose_, T_map_scan);
+  last_pose_ = T_map_scan;
+  if (odom) last_odom_ = odom;
+
+  const bool is_keyframe = last_keyframe_ < 0 || [&] {
+    const hal::Pose2 d = between(node_pose(last_keyframe_), T_map_scan);
+    return std::hypot(d.x_m, d.y_m) >= options_.keyframe_distance_m || std::abs(d.yaw_rad) >= options_.keyframe_angle_rad;
+  }();
+  if (is_keyframe) {
+    add_keyframe(rec, T_map_scan, local, matched);
+    if (odom) keyframe_odom_.back() = *odom;
+  } else {
+    rec.keyframe = last_keyframe_;
+    rec.T_key_scan = between(node_pose(last_keyframe_), T_map_scan);
+  }
+  scans_.push_back(std::move(rec));
+  // An optimization inside add_keyframe may have moved the nodes: continue
+  // from this scan's optimized pose.
+  const ScanRecord& r = scans_.back();
+  last_pose_ = compose(node_pose(r.keyframe), r.T_key_scan);
+}
+
+void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, const MatchResult& local, int matched) {
+  const int node = graph_.add_node(T_map_scan);
+  ++stats_.keyframes;
+  keyframe_odom_.push_back(hal::Pose2{});
+  if (matched >= 0 && local.ok) {
+    const Submap& sm = *submaps_[static_cast<std::size_t>(matched)];
+    graph_.add_edge({sm.anchor, node, local.pose, local.information, false});
+  }
+  if (last_keyframe_ >= 0 && last_odom_) {
+    // Odometry edge between consecutive keyframes (prior over the motion).
+    const hal::Pose2 z = between(keyframe_odom_[static_cast<std::size_t>(last_keyframe_)], *last_odom_);
+    const double dist = std::hypot(z.x_m, z.y_m);
+    const double sxy = options_.odom_sigma_xy_floor_m + options_.odom_sigma_xy_per_m * dist;
+    const double syaw = options_.odom_sigma_yaw_floor_rad + options_.odom_sigma_yaw_per_rad * std::abs(z.yaw_rad);
+    graph_.add_edge({last_keyframe_, node, z, Eigen::Vector3d(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw)).asDiagonal(), false});
+  } else if (last_keyframe_ >= 0 && !(matched >= 0 && local.ok)) {
+    // No odometry and no match: keep the graph connected with a weak edge.
+    graph_.add_edge({last_keyframe_, node, between(node_pose(last_keyframe_), T_map_scan),
+                     Eigen::Vector3d(1.0, 1.0, 1.0).asDiagonal(), false});
+  }
+  last_keyframe_ = node;
+  rec.keyframe = node;
+  rec.T_key_scan = hal::Pose2{};
+
+  // Submaps: start a new one when none is active or the newest is half full.
+  if (active_.empty() || submaps_[static_cast<std::size_t>(active_.back())]->keyframes >= options_.keyframes_per_submap / 2) {
+    auto sm = std::make_unique<Submap>(options_.resolution_m);
+    sm->anchor = node;
+    submaps_.push_back(std::move(sm));
+    active_.push_back(static_cast<int>(submaps_.size()) - 1);
+    ++stats_.submaps;
+  }
+  for (int idx : active_) {
+    Submap& sm = *submaps_[static_cast<std::size_t>(idx)];
+    const hal::Pose2 T_anchor_scan = between(node_pose(sm.anchor), T_map_scan);
+    sm.grid.insert(Eigen::Vector2d(T_anchor_scan.x_m, T_anchor_scan.y_m), transformed(T_anchor_scan, rec.points),
+                   transformed(T_anchor_scan, rec.no_returns));
+    sm.keyframes++;
+    sm.nodes.push_back(node);
+    sm.centre_sum += Eigen::Vector2d(T_anchor_scan.x_m, T_anchor_scan.y_m);
+    sm.dirty = true;
+  }
+  if (submaps_[static_cast<std::size_t>(active_.front())]->keyframes >= options_.keyframes_per_submap) {
+    Submap& done = *submaps_[static_cast<std::size_t>(active_.front())];
+    done.finished = true;
+    done.update_fields(options_.likelihood_sigma_m);
+    active_.erase(active_.begin());
+  }
+  if (options_.loop_closure && node % std::max(1, options_.loop_every_keyframes) == 0) try_loop_closure(node, rec.points);
+  if (pending_loop_ && ++keyframes_since_optimize_ >= options_.optimize_every_keyframes) optimize();
+}
+
+void GraphSlam::try_loop_closure(int node, const std::vector<Eigen::Vector2d>& points) {
+  const std::vector<Eigen::Vector2d> pts = thin(points, options_.resolution_m);
+  const hal::Pose2 T_map_node = node_pose(node);
+  for (const auto& smp : submaps_) {
+    Submap& sm = *smp;
+    if (!sm.finished || sm.nodes.empty()) continue;
+    const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
+    const Eigen::Vector2d centre = apply(T_map_anchor, sm.centre_sum / static_cast<double>(sm.nodes.size()));
+    if ((centre - Eigen::Vector2d(T_map_node.x_m, T_map_node.y_m)).norm() > options_.loop_search_radius_m) continue;
+    if (std::find(sm.nodes.begin(), sm.nodes.end(), node) != sm.nodes.end()) continue;
+    ++stats_.loop_searches;
+    const MatchResult m = match_scan_wide(*sm.fine, *sm.coarse, pts, between(T_map_anchor, T_map_node),
+                                          options_.loop_window, options_.loop_candidates);
+    if (!m.ok || m.score < options_.loop_min_score) continue;
+    graph_.add_edge({sm.anchor, node, m.pose, m.information, true});
+    ++stats_.loop_closures;
+    pending_loop_ = true;
+  }
+}
+
+void GraphSlam::optimize() {
+  PoseGraphOptions o;
+  o.max_iterations = 20;
+  graph_.optimize(o);
+  ++stats_.optimizations;
+  pending_loop_ = false;
+  keyframes_since_optimize_ = 0;
+}
+
+void GraphSlam::finish() {
+  if (graph_.size() > 1) optimize();
+}
+
+std::vector<hal::StampedPose> GraphSlam::trajectory() const {
+  std::vector<hal::StampedPose> out;
+  out.reserve(scans_.size());
+  for (const ScanRecord& r : scans_) {
+    const hal::Pose2 p = compose(node_pose(r.keyframe), r.T_key_scan);
+    hal::StampedPose sp;
+    sp.stamp = r.stamp;
+    sp.T = Eigen::Isometry3d::Identity();
+    sp.T.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
+    sp.T.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    out.push_back(sp);
+  }
+  return out;
+}
+
+hal::OccupancyGrid GraphSlam::map() const {
+  ProbabilityGrid grid(options_.map_resolution_m);
+  for (const ScanRecord& r : scans_) {
+    const hal::Pose2 p = compose(node_pose(r.keyframe), r.T_key_scan);
+    grid.insert(Eigen::Vector2d(p.x_m, p.y_m), transformed(p, r.points), transformed(p, r.no_returns));
+  }
+  return grid.to_occupancy_grid();
+}
+
+}  // namespace aimbot::stack

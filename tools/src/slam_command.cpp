@@ -1,0 +1,50 @@
+#include "slam_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "aimbot/io/laser_log.hpp"
+#include "aimbot/io/map_io.hpp"
+#include "aimbot/io/tum.hpp"
+#include "aimbot/stack/graph_slam.hpp"
+
+namespace aimbot::tools {
+
+int slam_command(const SlamCommandOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const io::LaserLog log = io::read_laser_log(o.log_path);
+  const auto t1 = std::chrono::steady_clock::now();
+
+  stack::GraphSlamOptions options;
+  options.loop_closure = o.loop_closure;
+  stack::GraphSlam slam(options);
+  // The benchmark logs give the laser's pose as the robot's: mount at origin.
+  const hal::Pose2 T_base_laser{};
+  for (const io::LaserLogRecord& r : log.records)
+    slam.add_scan(r.scan, T_base_laser, (o.use_odometry && r.has_odom) ? std::optional<hal::Pose2>(r.odom) : std::nullopt);
+  slam.finish();
+  const auto t2 = std::chrono::steady_clock::now();
+
+  std::filesystem::create_directories(o.out_dir);
+  io::write_tum(o.out_dir + "/trajectory.tum", slam.trajectory());
+  io::write_map(slam.map(), o.out_dir + "/map.yaml");
+  const double read_s = std::chrono::duration<double>(t1 - t0).count();
+  const double slam_s = std::chrono::duration<double>(t2 - t1).count();
+  const double span_s = log.records.empty() ? 0.0 : log.records.back().scan.stamp - log.records.front().scan.stamp;
+  const auto& st = slam.stats();
+  char json[1024];
+  std::snprintf(json, sizeof json,
+                "{\"log\": \"%s\", \"scans\": %zu, \"skipped_scans\": %zu, \"keyframes\": %zu, \"submaps\": %zu, "
+                "\"local_fallbacks\": %zu, \"loop_searches\": %zu, \"loop_closures\": %zu, \"optimizations\": %zu, "
+                "\"read_s\": %.3f, \"slam_s\": %.3f, \"log_span_s\": %.3f, \"real_time_factor\": %.2f}",
+                o.log_path.c_str(), st.scans, st.skipped_scans, st.keyframes, st.submaps, st.local_fallbacks,
+                st.loop_searches, st.loop_closures, st.optimizations, read_s, slam_s, span_s,
+                slam_s > 0 ? span_s / slam_s : 0.0);
+  std::ofstream(o.out_dir + "/timing.json") << json << "\n";
+  std::printf("%s\n", json);
+  return 0;
+}
+
+}  // namespace aimbot::tools

@@ -1,0 +1,15 @@
+// `aimbot slam-eval TRAJECTORY RELATIONS`: the Kümmerle et al. 2009 relation
+// error of a trajectory against a benchmark relations file.
+#pragma once
+
+#include <string>
+
+namespace aimbot::tools {
+
+// Reads trajectory_tum (TUM format, stamps in the relations' time base) and
+// relations ("t1 t2 x y z roll pitch yaw"), prints slam_benchmark_json() of
+// eval::slam_benchmark with the default 1 ms stamp tolerance as one line on
+// stdout and returns 0. InputError from either file propagates.
+int slam_eval_command(const std::string& trajectory_tum, const std::string& relations);
+
+}  // namespace aimbot::tools
