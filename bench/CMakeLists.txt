@@ -14,3 +14,7 @@ target_compile_definitions(bench_scan_matcher PRIVATE AIMBOT_SOURCE_DIR="${CMAKE
 aimbot_warnings(bench_scan_matcher)
 add_test(NAME benchmark.scan_matcher COMMAND bench_scan_matcher)
 set_tests_properties(benchmark.scan_matcher PROPERTIES LABELS benchmark)
+
+# Graph SLAM on the real benchmark logs (minutes; prints the Kümmerle metric).
+add_test(NAME benchmark.slam2d COMMAND ${CMAKE_SOURCE_DIR}/tools/bench_slam.sh ${CMAKE_BINARY_DIR}/bench_slam_runs)
+set_tests_properties(benchmark.slam2d PROPERTIES LABELS benchmark ENVIRONMENT "AIMBOT_EXE=$<TARGET_FILE:aimbot>;AIMBOT_DATA_DIR=${AIMBOT_DATA_DIR}")

@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -28,8 +29,6 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kMaxPositionError_m = 0.1;
 constexpr double kMaxYawError_rad = 3.0 * kDeg;
 
-// ---------------------------------------------------------------- likelihood field
-
 TEST(LikelihoodField, DistanceTransformMatchesBruteForceOnARandomGrid) {
   stack::ParticleRng rng(7);
   for (const double p_occupied : {0.0, 0.004, 0.05, 0.3}) {
@@ -45,23 +44,15 @@ TEST(LikelihoodField, DistanceTransformMatchesBruteForceOnARandomGrid) {
             if (obstacle[static_cast<std::size_t>(rr) * w + cc])
               best = std::min(best, static_cast<double>((rr - r) * (rr - r) + (cc - c) * (cc - c)));
         const double got = d2[static_cast<std::size_t>(r) * w + c];
-        if (std::isinf(best)) {
-          EXPECT_GT(got, w * w + h * h) << "no obstacle, cell " << c << "," << r;
-        } else {
-          EXPECT_EQ(got, best) << "p " << p_occupied << " cell " << c << "," << r;
-        }
+        if (std::isinf(best)) EXPECT_GT(got, w * w + h * h) << "no obstacle, cell " << c << "," << r;
+        else EXPECT_EQ(got, best) << "p " << p_occupied << " cell " << c << "," << r;
       }
   }
 }
 
 TEST(LikelihoodField, MetricDistancesAreClampedAndUnknownCellsScoreAsFar) {
   stack::ParticleRng rng(3);
-  hal::OccupancyGrid g;
-  g.width = 30;
-  g.height = 20;
-  g.resolution_m = 0.1;
-  g.origin = {-1.0, 2.0, 0.0};
-  g.cells.resize(600);
+  hal::OccupancyGrid g{30, 20, 0.1, {-1.0, 2.0, 0.0}, std::vector<std::int8_t>(600)};
   for (auto& v : g.cells) {
     const double u = rng.uniform();
     v = static_cast<std::int8_t>(u < 0.03 ? 100 : (u < 0.13 ? -1 : 0));
@@ -78,18 +69,11 @@ TEST(LikelihoodField, MetricDistancesAreClampedAndUnknownCellsScoreAsFar) {
       const double expected = g.at(c, r) < 0 ? cfg.max_distance_m : best;
       EXPECT_NEAR(field.distance_m(c, r), expected, 1e-9) << c << "," << r;
     }
-  const Eigen::Vector2d p = field.map_point(4.5, 7.5);
-  EXPECT_EQ(field.cell_of(p.x(), p.y()), std::optional<Eigen::Vector2i>(Eigen::Vector2i(4, 7)));
-  EXPECT_FALSE(field.cell_of(-1.01, 2.5).has_value());
+  EXPECT_FALSE(field.cell_of(-1.01, 2.5).has_value());  // off the map
 }
 
 TEST(LikelihoodField, RotatedMapOriginMapsPointsToTheRightCells) {
-  hal::OccupancyGrid g;
-  g.width = 10;
-  g.height = 5;
-  g.resolution_m = 0.5;
-  g.origin = {1.0, 1.0, M_PI / 2};  // grid x runs along map +y
-  g.cells.assign(50, 0);
+  const hal::OccupancyGrid g{10, 5, 0.5, {1.0, 1.0, M_PI / 2}, std::vector<std::int8_t>(50, 0)};  // grid x = map +y
   const stack::LikelihoodField field(g, {});
   // Cell (col 2, row 1)'s centre: 1.25 m along the grid's x (map +y), 0.75 m along its y (map -x).
   const Eigen::Vector2d p = field.map_point(2.5, 1.5);
@@ -97,8 +81,6 @@ TEST(LikelihoodField, RotatedMapOriginMapsPointsToTheRightCells) {
   EXPECT_NEAR(p.y(), 1.0 + 1.25, 1e-12);
   EXPECT_EQ(field.cell_of(p.x(), p.y()), std::optional<Eigen::Vector2i>(Eigen::Vector2i(2, 1)));
 }
-
-// ---------------------------------------------------------------- the apartment
 
 using Route = std::vector<Eigen::Vector2d>;
 
@@ -111,16 +93,8 @@ const Route& apartment_route() {
                           {1.00, 4.75}};
   return r;
 }
-Route route_part(std::size_t first, std::size_t end) {
-  return Route(apartment_route().begin() + static_cast<std::ptrdiff_t>(first),
-               apartment_route().begin() + static_cast<std::ptrdiff_t>(end));
-}
 
-struct Apartment {
-  sim::World world;
-  hal::RobotDescription robot;
-  hal::OccupancyGrid map;
-};
+struct Apartment { sim::World world; hal::RobotDescription robot; hal::OccupancyGrid map; };
 
 const Apartment& apartment() {
   static const Apartment a = [] {
@@ -149,7 +123,9 @@ struct Sample {
   double position_error_m() const {
     return std::hypot(estimate.T_map_base.x_m - truth.x_m, estimate.T_map_base.y_m - truth.y_m);
   }
-  double yaw_error_rad() const { return std::abs(std::remainder(estimate.T_map_base.yaw_rad - truth.yaw_rad, 2 * M_PI)); }
+  double yaw_error_rad() const {
+    return std::abs(std::remainder(estimate.T_map_base.yaw_rad - truth.yaw_rad, 2 * M_PI));
+  }
   bool localized() const {
     return estimate.converged && position_error_m() <= kMaxPositionError_m && yaw_error_rad() <= kMaxYawError_rad;
   }
@@ -162,17 +138,29 @@ struct Leg {
   int updates = 0;
 };
 
-// Drives `route` from `start` in a fresh simulator with the waypoint controller
-// on ground truth and feeds the filter every scan with wheel odometry. The
-// odometry continues from T_odom_start, so a robot that jumped between legs
-// looks to the filter as if nothing happened.
-Leg drive(stack::Amcl& amcl, const hal::Pose2& start, const Route& route, const hal::Pose2& T_odom_start = {},
-          double max_travel_m = 1e9, std::uint64_t seed = 1) {
+// Start poses in every space, each with the route waypoint to drive to first.
+struct Start { const char* name; hal::Pose2 pose; std::size_t first_waypoint; };
+const Start kHallway{"hallway", {1.0, 4.75, 0.0}, 1};  // the world file's suggested start
+const Start kStarts[] = {kHallway,
+                         {"living room", {4.0, 2.2, -5.0 * kDeg}, 9},
+                         {"kitchen door", {7.7, 2.0, 0.0}, 11},
+                         {"kitchen", {9.5, 3.3, 90.0 * kDeg}, 13},
+                         {"bedroom 1", {2.5, 6.3, 62.0 * kDeg}, 3},
+                         {"bedroom 2", {10.0, 6.3, 115.0 * kDeg}, 16},
+                         {"bathroom", {6.5, 6.4, 90.0 * kDeg}, 21},
+                         {"hallway east", {10.0, 4.75, 180.0 * kDeg}, 19}};
+
+// Drives the route on from `start` in a fresh simulator with the waypoint
+// controller on ground truth and feeds the filter every scan with wheel
+// odometry. The odometry continues from T_odom_start, so a robot that jumped
+// between legs looks to the filter as if nothing happened.
+Leg drive(stack::Amcl& amcl, const Start& start, const hal::Pose2& T_odom_start = {}, double max_travel_m = 1e9) {
   const Apartment& a = apartment();
-  sim::SimConfig config;
-  config.seed = seed;
+  const Route route(apartment_route().begin() + static_cast<std::ptrdiff_t>(start.first_waypoint),
+                    apartment_route().end());
+  sim::SimConfig config;  // seed 1
   config.camera.enabled = false;
-  sim::Simulator s(a.world, a.robot, config, start);
+  sim::Simulator s(a.world, a.robot, config, start.pose);
   stack::WheelOdometry odometry({a.robot.wheel_radius_m, a.robot.track_m, config.drive.encoder_counts_per_rev});
   odometry.update(s.drive_base().ticks());
   Leg leg;
@@ -216,11 +204,7 @@ std::optional<Sample> localized_from(const Leg& leg, double margin_m) {
   return first;
 }
 
-struct LegStats {
-  double max_error_m = 0, max_yaw_error_rad = 0, rms_error_m = 0;
-  int not_converged = 0;
-};
-
+struct LegStats { double max_error_m = 0, max_yaw_error_rad = 0, rms_error_m = 0; int not_converged = 0; };
 LegStats print_leg(const std::string& name, const Leg& leg) {
   LegStats st;
   int max_n = 0, min_n = 1 << 30;
@@ -240,27 +224,6 @@ LegStats print_leg(const std::string& name, const Leg& leg) {
   return st;
 }
 
-// Start poses in every space, each with the route waypoint to drive to first.
-struct Start {
-  const char* name;
-  hal::Pose2 pose;
-  std::size_t first_waypoint;
-};
-const Start kHallway{"hallway", {1.0, 4.75, 0.0}, 1};  // the world file's suggested start
-const Start kStarts[] = {kHallway,
-                         {"living room", {4.0, 2.2, -5.0 * kDeg}, 9},
-                         {"kitchen door", {7.7, 2.0, 0.0}, 11},
-                         {"kitchen", {9.5, 3.3, 90.0 * kDeg}, 13},
-                         {"bedroom 1", {2.5, 6.3, 62.0 * kDeg}, 3},
-                         {"bedroom 2", {10.0, 6.3, 115.0 * kDeg}, 16},
-                         {"bathroom", {6.5, 6.4, 90.0 * kDeg}, 21},
-                         {"hallway east", {10.0, 4.75, 180.0 * kDeg}, 19}};
-
-Leg drive_from(stack::Amcl& amcl, const Start& start, const hal::Pose2& T_odom_start = {}, double max_travel_m = 1e9) {
-  return drive(amcl, start.pose, route_part(start.first_waypoint, apartment_route().size()), T_odom_start,
-               max_travel_m);
-}
-
 void initialize_known(stack::Amcl& amcl, const hal::Pose2& T_map_base) {
   amcl.initialize(T_map_base, Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, std::pow(2.0 * kDeg, 2)).asDiagonal());
 }
@@ -268,7 +231,7 @@ void initialize_known(stack::Amcl& amcl, const hal::Pose2& T_map_base) {
 TEST(Amcl, TracksTheApartmentRouteFromAKnownStart) {
   stack::Amcl amcl = make_filter();
   initialize_known(amcl, kHallway.pose);
-  const Leg leg = drive_from(amcl, kHallway);
+  const Leg leg = drive(amcl, kHallway);
   const LegStats st = print_leg("tracking", leg);
   ASSERT_GT(leg.samples.back().travel_m, 35.0);  // the whole route
   EXPECT_LE(st.max_error_m, kMaxPositionError_m);
@@ -280,7 +243,7 @@ TEST(Amcl, GlobalLocalizationConvergesWithinFiveMetresFromEverySpace) {
   for (const Start& start : kStarts) {
     stack::Amcl amcl = make_filter();
     amcl.initialize_global();
-    const Leg leg = drive_from(amcl, start, {}, 8.0);
+    const Leg leg = drive(amcl, start, {}, 8.0);
     print_leg(std::string("global, ") + start.name, leg);
     const std::optional<Sample> found = localized_from(leg, 2.0);
     ASSERT_TRUE(found.has_value()) << start.name << ": never localized for good";
@@ -297,10 +260,10 @@ TEST(Amcl, RecoversFromAKidnappingWithinTenMetres) {
   for (const Start& to : {kStarts[3], kStarts[5], kStarts[6]}) {
     stack::Amcl amcl = make_filter();
     initialize_known(amcl, kHallway.pose);
-    const Leg before = drive(amcl, kHallway.pose, route_part(1, 9));  // hallway, bedroom 1, living room
+    const Leg before = drive(amcl, kHallway, {}, 10.5);  // hallway, bedroom 1, into the living room
     ASSERT_TRUE(before.samples.back().localized()) << "lost before being carried to the " << to.name;
     // The robot is carried away; the filter's odometry goes on as if nothing happened.
-    const Leg after = drive_from(amcl, to, before.T_odom_end, 12.0);
+    const Leg after = drive(amcl, to, before.T_odom_end, 12.0);
     print_leg(std::string("kidnapped to ") + to.name, after);
     EXPECT_GT(after.samples.front().position_error_m(), 3.0);
     const std::optional<Sample> found = localized_from(after, 2.0);
@@ -316,19 +279,20 @@ TEST(Amcl, RecoversFromAKidnappingWithinTenMetres) {
 }
 
 TEST(Amcl, SameSeedGivesTheSameParticles) {
-  auto run = [] {
-    stack::Amcl amcl = make_filter();
+  auto run = [](std::uint64_t seed) {
+    stack::AmclConfig config;
+    config.seed = seed;
+    stack::Amcl amcl = make_filter(config);
     amcl.initialize_global();
-    drive(amcl, kHallway.pose, route_part(1, 3), {}, 1.5);
-    return amcl.particles();
+    drive(amcl, kHallway, {}, 1.5);
+    std::vector<double> values;
+    for (const stack::Particle& p : amcl.particles())
+      values.insert(values.end(), {p.T_map_base.x_m, p.T_map_base.y_m, p.T_map_base.yaw_rad, p.weight});
+    return values;
   };
-  const std::vector<stack::Particle> a = run(), b = run();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].T_map_base.x_m, b[i].T_map_base.x_m);
-    EXPECT_EQ(a[i].T_map_base.yaw_rad, b[i].T_map_base.yaw_rad);
-    EXPECT_EQ(a[i].weight, b[i].weight);
-  }
+  const std::vector<double> a = run(1);
+  EXPECT_EQ(a, run(1));  // bit for bit
+  EXPECT_NE(a, run(2));
 }
 
 }  // namespace

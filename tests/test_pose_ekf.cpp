@@ -207,7 +207,6 @@ TEST(PoseEkfSim, CorridorStraightFusedHeadingBeatsOdometry) {
   const double true_bias = sim::ImuModel(cfg.imu, imu_rng).gyro_bias_radps();
   const Eigen::Isometry3d T_fl = robot.T_footprint_laser();
   const hal::Pose2 mount{T_fl.translation().x(), T_fl.translation().y(), std::atan2(T_fl(1, 0), T_fl(0, 0))};
-
   WheelOdometry odo({robot.wheel_radius_m, robot.track_m, 4000}, start);
   odo.update(s.drive_base().ticks());
   PoseEkf fused(config(PoseEkfMode::kOdometryAndScanMatcher, start));

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/io/atomic_file.hpp"
 
 namespace aimbot::eval {
 namespace {
@@ -21,20 +22,6 @@ nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
-// PATH.tmp then rename, so a reader never sees a half-written file.
-void write_file_atomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw input_error(path, "", std::string("cannot write: ") + std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw input_error(path, "", "write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw input_error(path, "", "cannot rename temporary file: " + ec.message());
-}
 
 }  // namespace
 
@@ -102,7 +89,7 @@ void write_metrics_json(const MetricsReport& report, const std::string& path) {
                         {"passed", c.passed}});
   }
   j["criteria"] = std::move(criteria);
-  write_file_atomic(path, j.dump(2) + "\n");
+  io::write_file_atomic(path, j.dump(2) + "\n");
 }
 
 }  // namespace aimbot::eval

@@ -14,24 +14,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/io/atomic_file.hpp"
 
 namespace aimbot::eval {
 namespace {
 
-// PATH.tmp then rename, so a reader never sees a half-written file.
-void write_file_atomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw input_error(path, "", std::string("cannot write: ") + std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw input_error(path, "", "write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw input_error(path, "", "cannot rename temporary file: " + ec.message());
-}
 
 // Without a map, draw on a white canvas that frames all trajectories.
 hal::OccupancyGrid canvas_for(const std::vector<TrajectoryLayer>& layers) {
@@ -209,7 +196,7 @@ void render_map_png(const hal::OccupancyGrid& grid_in, const std::vector<Traject
 
   std::vector<std::uint8_t> png;
   if (!cv::imencode(".png", img, png)) throw input_error(png_path, "", "PNG encoding failed");
-  write_file_atomic(png_path, std::string(png.begin(), png.end()));
+  io::write_file_atomic(png_path, std::string(png.begin(), png.end()));
 }
 
 void write_report_html(const std::string& html_path, const MetricsReport& report,
@@ -256,7 +243,7 @@ void write_report_html(const std::string& html_path, const MetricsReport& report
     h += "<figure><img src=\"" + html_escape(png) + "\" alt=\"" + html_escape(png) + "\"><figcaption>" +
          html_escape(png) + "</figcaption></figure>\n";
   h += "</body></html>\n";
-  write_file_atomic(html_path, h);
+  io::write_file_atomic(html_path, h);
 }
 
 }  // namespace aimbot::eval

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/io/atomic_file.hpp"
 
 namespace aimbot::io {
 namespace {
@@ -154,21 +155,6 @@ enum class Mode { kTrinary, kScale, kRaw };
 
 // ---- writing ---------------------------------------------------------------
 
-// Writes to PATH.tmp in the same folder and renames, so a concurrent reader
-// sees either the old file or the new one, never a partial one.
-void write_file_atomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw input_error(path, "", std::string("cannot write: ") + std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw input_error(path, "", "write failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw input_error(path, "", "cannot rename temporary file: " + ec.message());
-}
 
 // Shortest text that reads back to the same double.
 std::string exact(double v) {

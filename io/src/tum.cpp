@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/io/atomic_file.hpp"
 
 namespace aimbot::io {
 namespace {
@@ -36,20 +37,6 @@ int split_fields(const std::string& line, std::array<std::string_view, 8>& out) 
   return n;
 }
 
-// Same atomic scheme as map_io.cpp: PATH.tmp then rename.
-void write_file_atomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw input_error(path, "", std::string("cannot write: ") + std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw input_error(path, "", "write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw input_error(path, "", "cannot rename temporary file: " + ec.message());
-}
 
 }  // namespace
 

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <chrono>
-#include <cstdio>
 
 #include <Eigen/Cholesky>
 
@@ -25,7 +23,8 @@ Amcl::Amcl(const hal::OccupancyGrid& map, const hal::Pose2& T_base_laser, const 
     : field_(map, config.sensor), T_base_laser_(T_base_laser), config_(config), rng_(config.seed) {
   const AmclConfig& c = config;
   AIMBOT_CHECK(c.min_particles >= 1 && c.max_particles >= c.min_particles, "need 1 <= min_particles <= max_particles");
-  AIMBOT_CHECK(c.kld_epsilon > 0.0 && c.kld_delta > 0.0 && c.kld_delta < 0.5, "need kld_epsilon > 0, 0 < kld_delta < 0.5");
+  AIMBOT_CHECK(c.kld_epsilon > 0.0 && c.kld_delta > 0.0 && c.kld_delta < 0.5,
+               "need kld_epsilon > 0, 0 < kld_delta < 0.5");
   AIMBOT_CHECK(c.bin_xy_m > 0.0 && c.bin_yaw_rad > 0.0, "histogram bins must be positive");
   AIMBOT_CHECK(c.alpha1 >= 0 && c.alpha2 >= 0 && c.alpha3 >= 0 && c.alpha4 >= 0, "motion noise must be >= 0");
   AIMBOT_CHECK(c.update_min_d_m >= 0 && c.update_min_yaw_rad >= 0, "update thresholds must be >= 0");
@@ -55,6 +54,7 @@ void Amcl::initialize_global() {
   estimate_ = {};
   estimate_.covariance = Eigen::Matrix3d::Identity() * 1e6;
   estimate_.particles = config_.max_particles;
+  carried_ = estimate_;
 }
 
 void Amcl::initialize(const hal::Pose2& T_map_base, const Eigen::Matrix3d& covariance) {
@@ -70,6 +70,7 @@ void Amcl::initialize(const hal::Pose2& T_map_base, const Eigen::Matrix3d& covar
   T_odom_at_update_.reset();
   w_slow_ = w_fast_ = 0.0;
   estimate_ = {T_map_base, covariance, config_.max_particles, false};
+  carried_ = estimate_;
 }
 
 LocalizationEstimate Amcl::update(const hal::Pose2& T_odom_base, const hal::LaserScan& scan) {
@@ -77,8 +78,9 @@ LocalizationEstimate Amcl::update(const hal::Pose2& T_odom_base, const hal::Lase
   if (T_odom_at_update_) {
     const hal::Pose2 delta = between(*T_odom_at_update_, T_odom_base);
     // Updating on every scan while standing still would count the same view
-    // as new evidence again and again (Thrun sec. 8.3.5); ROS gates likewise.
-    if (std::hypot(delta.x_m, delta.y_m) < config_.update_min_d_m && std::abs(delta.yaw_rad) < config_.update_min_yaw_rad) {
+    // as new evidence again and again; ROS amcl gates likewise.
+    if (std::hypot(delta.x_m, delta.y_m) < config_.update_min_d_m &&
+        std::abs(delta.yaw_rad) < config_.update_min_yaw_rad) {
       carried_ = estimate_;
       carried_.T_map_base = compose(estimate_.T_map_base, delta);
       return carried_;
@@ -87,22 +89,19 @@ LocalizationEstimate Amcl::update(const hal::Pose2& T_odom_base, const hal::Lase
   }
   T_odom_at_update_ = T_odom_base;
   ++filter_updates_;
-  auto T0 = std::chrono::steady_clock::now();
   const bool measured = correct(scan);
-  auto T1 = std::chrono::steady_clock::now();
 
   // The estimate comes from the weighted cloud before resampling: particles
   // injected at the last resampling have been weighed by now, so the ones in
   // the wrong place carry no weight instead of an equal share.
   const amcl_detail::Bins bins{config_.bin_xy_m, yaw_bins_};
   const amcl_detail::ClusterEstimate best = amcl_detail::best_cluster(particles_, bins);
-  auto T2 = std::chrono::steady_clock::now();
-  std::fprintf(stderr, "cluster %.2f ms ", std::chrono::duration<double>(T2-T1).count()*1e3);
   const Eigen::Matrix3d& C = best.covariance;
   const double xy_var_max = 0.5 * (C(0, 0) + C(1, 1)) + std::hypot(0.5 * (C(0, 0) - C(1, 1)), C(0, 1));
   estimate_.T_map_base = best.mean;
   estimate_.covariance = C;
-  const double inject = measured && config_.alpha_fast > 0.0 && w_slow_ > 0.0 ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
+  const bool recovery = measured && config_.alpha_fast > 0.0 && w_slow_ > 0.0;
+  const double inject = recovery ? std::max(0.0, 1.0 - w_fast_ / w_slow_) : 0.0;
   // A tight cloud in the wrong place (just after a kidnapping) is betrayed by
   // the scan fitting far worse than usual. The current scan, not w_fast, is
   // compared: w_fast lags a recovery by ~10 updates.
@@ -119,8 +118,6 @@ LocalizationEstimate Amcl::update(const hal::Pose2& T_odom_base, const hal::Lase
   last_injection_ = 0.0;
   if (measured && (ess < config_.resample_ess_fraction * static_cast<double>(particles_.size()) || inject > 0.0))
     resample(inject);
-  auto T3 = std::chrono::steady_clock::now();
-  if (particles_.size() > 0) std::fprintf(stderr, "n %zu correct %.2f ms cluster+resample %.2f ms\n", particles_.size(), std::chrono::duration<double>(T1-T0).count()*1e3, std::chrono::duration<double>(T3-T1).count()*1e3);
   estimate_.particles = static_cast<int>(particles_.size());
   carried_ = estimate_;
   return estimate_;
@@ -160,7 +157,7 @@ bool Amcl::correct(const hal::LaserScan& scan) {
     log_prior[i] = std::log(particles_[i].weight);
     log_lik[i] = field_.log_likelihood(endpoints, particles_[i].T_map_base);
   }
-  // Sixty independent beams make the likelihood far narrower than the gaps
+  // Dozens of independent beams make the likelihood far narrower than the gaps
   // between sparse particles (global localization, recovery): one scan would
   // leave one particle, in whichever place fits best at that coarse spacing.
   // So the likelihood is tempered just enough to keep the ESS (Pfaff et al.'s

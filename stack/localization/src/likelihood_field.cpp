@@ -12,7 +12,8 @@ namespace {
 // envelope of the parabolas rooted at every p. `v` holds the envelope's
 // parabolas, `z` the boundaries between them. All values are integers below
 // 2^53, so the arithmetic is exact (no 1e20 "infinity" that would swallow q^2).
-void distance_1d(const double* f, int n, std::ptrdiff_t stride, double* d, std::vector<int>& v, std::vector<double>& z) {
+void distance_1d(const double* f, int n, std::ptrdiff_t stride, double* d, std::vector<int>& v,
+                 std::vector<double>& z) {
   int k = 0;
   v[0] = 0;
   z[0] = -HUGE_VAL;
@@ -49,8 +50,11 @@ std::vector<double> squared_distance_transform(const std::vector<bool>& obstacle
   const int n = std::max(width, height);
   std::vector<int> v(static_cast<std::size_t>(n));
   std::vector<double> z(static_cast<std::size_t>(n) + 1);
-  for (int c = 0; c < width; ++c) distance_1d(&f[c], height, width, &g[c], v, z);                 // columns
-  for (int r = 0; r < height; ++r) distance_1d(&g[static_cast<std::size_t>(r) * width], width, 1, &f[static_cast<std::size_t>(r) * width], v, z);  // rows
+  for (int c = 0; c < width; ++c) distance_1d(&f[c], height, width, &g[c], v, z);  // columns
+  for (int r = 0; r < height; ++r) {  // rows
+    const std::size_t row = static_cast<std::size_t>(r) * width;
+    distance_1d(&g[row], width, 1, &f[row], v, z);
+  }
   return f;
 }
 
@@ -126,8 +130,9 @@ ScanEndpoints LikelihoodField::endpoints(const hal::LaserScan& scan, const hal::
   const double inv_2var = 1.0 / (2.0 * config_.sigma_hit_m * config_.sigma_hit_m);
   out.log_p_by_sq_cells.resize(far_sq_cells_ + 2);
   for (std::uint32_t q = 0; q <= far_sq_cells_ + 1; ++q) {
-    const double d = q > far_sq_cells_ ? config_.max_distance_m
-                                       : std::min(config_.max_distance_m, std::sqrt(static_cast<double>(q)) * map_.resolution_m);
+    const double d = q > far_sq_cells_
+                         ? config_.max_distance_m
+                         : std::min(config_.max_distance_m, std::sqrt(static_cast<double>(q)) * map_.resolution_m);
     out.log_p_by_sq_cells[q] = std::log(norm * std::exp(-d * d * inv_2var) + config_.z_rand / z_max);
   }
   return out;

@@ -55,7 +55,9 @@ void Bins::unpack(std::uint64_t k, std::int64_t& ix, std::int64_t& iy, std::int6
 
 double upper_normal_quantile(double delta) {
   const double t = std::sqrt(-2.0 * std::log(delta));
-  return t - (2.515517 + 0.802853 * t + 0.010328 * t * t) / (1.0 + 1.432788 * t + 0.189269 * t * t + 0.001308 * t * t * t);
+  const double num = 2.515517 + 0.802853 * t + 0.010328 * t * t;
+  const double den = 1.0 + 1.432788 * t + 0.189269 * t * t + 0.001308 * t * t * t;
+  return t - num / den;
 }
 
 double kld_particle_bound(int k, double epsilon, double z) {

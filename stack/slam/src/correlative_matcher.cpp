@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "aimbot/stack/pose_graph.hpp"
 
 namespace aimbot::stack {
@@ -147,6 +149,8 @@ std::vector<Candidate> search(const LikelihoodField& f, const std::vector<Eigen:
 // featureless corridor the points say nothing along it and the prior (the
 // odometry prediction) keeps the pose there instead of letting it slide.
 constexpr double kPointSigmaM = 0.05;
+constexpr double kDegenerateRatio = 0.05;
+constexpr double kDegeneratePriorInfo = 1e6;  // 1/m^2: 1 mm
 
 MatchResult refine(const LikelihoodField& f, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& start,
                    const hal::Pose2& prior, const Eigen::Vector3d& prior_info, int iterations) {
@@ -172,8 +176,18 @@ MatchResult refine(const LikelihoodField& f, const std::vector<Eigen::Vector2d>&
     H_points = H;
     if (it == iterations) break;
     const Eigen::Vector3d r(x.x_m - prior.x_m, x.y_m - prior.y_m, wrap_angle(x.yaw_rad - prior.yaw_rad));
-    H += prior_info.asDiagonal();
-    g += prior_info.cwiseProduct(r);
+    Eigen::Matrix3d P = prior_info.asDiagonal();
+    // Degeneracy (Zhang, Kaess & Singh, ICRA 2016): a translation direction
+    // the points barely observe (a corridor's axis) is held at the prior.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(H_points.topLeftCorner<2, 2>());
+    const double lmax = std::max(eig.eigenvalues().maxCoeff(), 1e-12);
+    for (int k = 0; k < 2; ++k)
+      if (eig.eigenvalues()[k] < kDegenerateRatio * lmax) {
+        const Eigen::Vector2d v = eig.eigenvectors().col(k);
+        P.topLeftCorner<2, 2>() += kDegeneratePriorInfo * v * v.transpose();
+      }
+    H += P;
+    g += P * r;
     const Eigen::Vector3d dx = (H + 1e-9 * Eigen::Matrix3d::Identity()).ldlt().solve(-g);
     if (!dx.allFinite()) break;
     x.x_m += dx.x();

@@ -39,8 +39,10 @@
 // Failure: never throws on data. Non-finite inputs, non-positive dt and
 // non-SPD covariances give kBadInput; absolute measurements stamped more than
 // max_update_lag_s away from the state's time give kStale; gated outliers
-// give kRejectedGate. Known limit: a heading that drifted beyond the gate
-// rejects good magnetometer readings too until its variance has grown.
+// give kRejectedGate. Known limits: a heading that drifted beyond the gate
+// rejects good magnetometer readings too until its variance has grown; with
+// neither magnetometer nor scans, the bias is learned against odometry's yaw,
+// so a systematic wheel error leaks into it (test_pose_ekf measures this).
 #pragma once
 
 #include <cmath>
@@ -85,6 +87,8 @@ struct PoseEkfConfig {
   // Measured on corridor_loop's first straight (test_pose_ekf): scale 1 gates
   // out 183 of 1254 good scan-to-scan increments at 99 %, 4 gates out 23, 10 none.
   double scan_covariance_scale = 4.0;
+  // Absolute readings must be stamped this close to the state's time. In
+  // kScanMatcherOnly that time moves only with scans: keep it above their period.
   double max_update_lag_s = 0.05;
 };
 
@@ -130,7 +134,8 @@ class PoseEkf {
   // The pose at `stamp` becomes the reference of the next scan match.
   UpdateResult mark_scan_reference(hal::Stamp stamp);
   // Increment from the reference scan to the scan at `stamp`, base frame;
-  // afterwards this scan is the reference (also when the match is gated out).
+  // afterwards this scan is the reference (also when gated out or stale, not
+  // after kBadInput: then call mark_scan_reference).
   UpdateResult update_scan_match(const hal::Pose2& delta_base, const Eigen::Matrix3d& covariance, hal::Stamp stamp);
 
   hal::Pose2 pose() const;                           // odom frame

@@ -4,7 +4,14 @@
 //  - prediction: sample_motion_model_odometry (Thrun, Burgard, Fox,
 //    "Probabilistic Robotics", 2005, table 5.6, noise alpha1..alpha4), driven
 //    by the odometry pose increment between filter updates;
-//  - correction: the likelihood field (likelihood_field.hpp);
+//  - correction: the likelihood field (likelihood_field.hpp), tempered
+//    (raised to a power < 1) when the full product of beam likelihoods would
+//    leave too few particles with weight: sparse clouds (global localization,
+//    recovery) otherwise collapse onto whichever particle fits best at their
+//    coarse spacing, often in the wrong room. The motivation is that of
+//    P. Pfaff, W. Burgard, D. Fox, "Robust Monte-Carlo Localization using
+//    Adaptive Likelihood Models", EUROS 2006; the exponent is chosen as in
+//    adaptive tempered SMC (see particle_sampling.hpp);
 //  - adaptive particle count: KLD-sampling, D. Fox, "Adapting the Sample Size
 //    in Particle Filters Through KLD-Sampling", IJRR 22(12), 2003: draw until
 //    the count bounds the K-L error by epsilon with probability 1 - delta for
@@ -50,7 +57,7 @@ namespace aimbot::stack {
 // Defaults follow ROS amcl where it has the parameter (names in comments).
 struct AmclConfig {
   int min_particles = 200;        // min_particles 100
-  int max_particles = 10000;      // max_particles 5000
+  int max_particles = 10000;      // max_particles 5000 (2 of 70 apartment starts then locked onto a wrong room)
   double kld_epsilon = 0.05;      // kld_err 0.01 (ROS's 0.01 keeps ~5x more particles)
   double kld_delta = 0.01;        // z_{1-delta} = 2.33 (ROS passes kld_z 0.99 as the quantile itself)
   double bin_xy_m = 0.5;          // ROS histogram bins: 0.5 m,
@@ -115,7 +122,7 @@ class Amcl {
   // One odometry pose + scan; see the header comment for when it updates.
   LocalizationEstimate update(const hal::Pose2& T_odom_base, const hal::LaserScan& scan);
   // The estimate at the last update() (carried forward by odometry).
-  const LocalizationEstimate& estimate() const { return estimate_; }
+  const LocalizationEstimate& estimate() const { return carried_; }
 
   const std::vector<Particle>& particles() const { return particles_; }
   int filter_updates() const { return filter_updates_; }

@@ -42,7 +42,7 @@ struct GraphSlamOptions {
   double local_rotation_weight = 2.0;     // 1/rad^2
   // Refinement prior at the prediction: keeps the pose where the scan is
   // degenerate (corridors). Weaker in yaw: odometry heading is the weak part.
-  Eigen::Vector3d local_prior_info{1e5, 1e5, 10.0};  // sigma 3 mm, 0.3 rad
+  Eigen::Vector3d local_prior_info{400.0, 400.0, 10.0};  // sigma 5 cm, 0.3 rad
   double min_local_score = 0.25; // below: keep the prediction, count a fallback
   // Odometry edges: sigma = floor + slope * motion.
   double odom_sigma_xy_floor_m = 0.02, odom_sigma_xy_per_m = 0.1;
