@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 namespace aimbot::stack {
 
 struct GraphSlam::Submap {
@@ -94,8 +96,21 @@ void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_la
   hal::Pose2 T_map_scan = predicted;
   MatchResult local;
   int matched = -1;
+  // Scans are matched once the robot moved match_distance_m (a couple of
+  // cells) since the last match; the others follow odometry. Matching every
+  // scan of a 25 Hz LiDAR (2 cm apart, under one cell) lets sparse far points
+  // stick to the cells they were inserted at, and a robot in a corridor then
+  // seems to stand still.
+  auto moved = [&](const hal::Pose2& from, double dist_m, double angle_rad) {
+    const hal::Pose2 d = between(from, predicted);
+    return std::hypot(d.x_m, d.y_m) >= dist_m || std::abs(d.yaw_rad) >= angle_rad;
+  };
+  const bool moved_enough = last_keyframe_ < 0 || moved(node_pose(last_keyframe_), options_.keyframe_distance_m,
+                                                        options_.keyframe_angle_rad);
+  const bool match_now = moved_enough || !last_matched_ ||
+                         moved(*last_matched_, options_.match_distance_m, options_.match_angle_rad);
   const std::vector<Eigen::Vector2d> match_points = thin(rec.points, options_.resolution_m);
-  if (!active_.empty()) {
+  if (!active_.empty() && match_now) {
     matched = active_.front();
     Submap& sm = *submaps_[static_cast<std::size_t>(matched)];
     const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
@@ -106,15 +121,12 @@ void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_la
     if (local.ok && local.score >= options_.min_local_score) T_map_scan = compose(T_map_anchor, local.pose);
     else { ++stats_.local_fallbacks; local.ok = false; }
   }
+  if (match_now) last_matched_ = T_map_scan;
   if (!scans_.empty()) last_increment_ = between(last_pose_, T_map_scan);
   last_pose_ = T_map_scan;
   if (odom) last_odom_ = odom;
 
-  const bool is_keyframe = last_keyframe_ < 0 || [&] {
-    const hal::Pose2 d = between(node_pose(last_keyframe_), T_map_scan);
-    return std::hypot(d.x_m, d.y_m) >= options_.keyframe_distance_m || std::abs(d.yaw_rad) >= options_.keyframe_angle_rad;
-  }();
-  if (is_keyframe) {
+  if (moved_enough) {
     add_keyframe(rec, T_map_scan, local, matched);
     if (odom) keyframe_odom_.back() = *odom;
   } else {
@@ -189,11 +201,19 @@ void GraphSlam::try_loop_closure(int node, const std::vector<Eigen::Vector2d>& p
     const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
     const Eigen::Vector2d centre = apply(T_map_anchor, sm.centre_sum / static_cast<double>(sm.nodes.size()));
     if ((centre - Eigen::Vector2d(T_map_node.x_m, T_map_node.y_m)).norm() > options_.loop_search_radius_m) continue;
-    if (std::find(sm.nodes.begin(), sm.nodes.end(), node) != sm.nodes.end()) continue;
+    // Submaps just behind the robot are already tied in by the front end.
+    if (node - sm.nodes.back() < options_.loop_min_node_gap) continue;
     ++stats_.loop_searches;
     const MatchResult m = match_scan_wide(*sm.fine, *sm.coarse, pts, between(T_map_anchor, T_map_node),
                                           options_.loop_window, options_.loop_candidates);
     if (!m.ok || m.score < options_.loop_min_score) continue;
+    // A match that fixes translation in one direction only (a corridor seen
+    // again) can slide along it: such closures are left out.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(m.information.topLeftCorner<2, 2>());
+    if (eig.eigenvalues().minCoeff() < options_.loop_min_conditioning * eig.eigenvalues().maxCoeff()) {
+      ++stats_.loop_degenerate;
+      continue;
+    }
     graph_.add_edge({sm.anchor, node, m.pose, m.information, true});
     ++stats_.loop_closures;
     pending_loop_ = true;

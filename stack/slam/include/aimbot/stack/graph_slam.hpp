@@ -34,6 +34,10 @@ struct GraphSlamOptions {
   double keyframe_distance_m = 0.2;
   double keyframe_angle_rad = 0.15;
   int keyframes_per_submap = 30;
+  // A scan is matched once the robot moved this far since the last matched
+  // scan (keyframes always are); in between, odometry carries the pose.
+  double match_distance_m = 0.0;  // every scan: best on the Intel log (0.026 m vs 0.034 m at 0.1 m)
+  double match_angle_rad = 0.0;
   // Front-end search around the prediction: coarse-to-fine, wide enough for
   // odometry that jumps (the MIT log's odometry turns 0.8 rad in one scan).
   SearchWindow local_window{0.35, 0.6, 0.0};
@@ -54,13 +58,16 @@ struct GraphSlamOptions {
   SearchWindow loop_window{1.5, 0.45, 0.0};
   int loop_candidates = 6;
   double loop_min_score = 0.55;
+  // Smallest / largest eigenvalue of the closure's translation information.
+  double loop_min_conditioning = 0.0;  // off: on the corridor loop it removed needed closures
+  int loop_min_node_gap = 1;  // keyframes between a submap's last node and the query
   int optimize_every_keyframes = 10;  // after a new loop edge
   double map_resolution_m = 0.05;
 };
 
 struct GraphSlamStats {
   std::size_t scans = 0, skipped_scans = 0, keyframes = 0, submaps = 0;
-  std::size_t local_fallbacks = 0, loop_searches = 0, loop_closures = 0, optimizations = 0;
+  std::size_t local_fallbacks = 0, loop_searches = 0, loop_closures = 0, loop_degenerate = 0, optimizations = 0;
 };
 
 class GraphSlam {
@@ -103,6 +110,7 @@ class GraphSlam {
   std::optional<hal::Pose2> last_odom_;
   hal::Pose2 last_pose_;
   hal::Pose2 last_increment_;
+  std::optional<hal::Pose2> last_matched_;
   int last_keyframe_ = -1;
   int keyframes_since_optimize_ = 0;
   bool pending_loop_ = false;
