@@ -17,12 +17,13 @@ int label(int v) { return v < 0 ? -1 : (v >= 65 ? 100 : (v <= 25 ? 0 : -1)); }
 }  // namespace
 
 double map_iou(const hal::OccupancyGrid& truth, const hal::OccupancyGrid& est, const Eigen::Isometry3d& T_truth_est,
-               int tol) {
+               int tol, const std::vector<std::uint8_t>* observable) {
   // Grid origins are planar poses with yaw 0 in our writers; origin yaw is ignored.
   const Eigen::Isometry3d T_est_truth = T_truth_est.inverse();
   double inter = 0, uni = 0;
   for (int r = 0; r < truth.height; ++r)
     for (int c = 0; c < truth.width; ++c) {
+      if (observable && !(*observable)[static_cast<std::size_t>(r) * truth.width + c]) continue;
       const int t = label(truth.at(c, r));
       const Eigen::Vector3d p_truth(truth.origin.x_m + (c + 0.5) * truth.resolution_m,
                                     truth.origin.y_m + (r + 0.5) * truth.resolution_m, 0.0);
@@ -38,6 +39,31 @@ double map_iou(const hal::OccupancyGrid& truth, const hal::OccupancyGrid& est, c
       if (agree) inter += 1;
     }
   return uni > 0 ? inter / uni : 0.0;
+}
+
+std::vector<std::uint8_t> observable_cells(const hal::OccupancyGrid& truth, const std::vector<hal::StampedPose>& poses,
+                                           const Eigen::Isometry3d& T_base_sensor, double range_m, double fov_rad,
+                                           double step_rad) {
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(truth.width) * truth.height, 0);
+  const double res = truth.resolution_m;
+  for (const hal::StampedPose& p : poses) {
+    const Eigen::Isometry3d T = p.T * T_base_sensor;
+    const Eigen::Vector2d o = T.translation().head<2>();
+    const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+    for (double a = -0.5 * fov_rad; a <= 0.5 * fov_rad + 1e-9; a += step_rad) {
+      const Eigen::Vector2d d(std::cos(yaw + a), std::sin(yaw + a));
+      // Half-cell steps: dense enough at 5 cm cells for a coverage mask.
+      for (double t = 0.0; t <= range_m; t += 0.5 * res) {
+        const Eigen::Vector2d q = o + t * d;
+        const int c = static_cast<int>(std::floor((q.x() - truth.origin.x_m) / res));
+        const int r = static_cast<int>(std::floor((q.y() - truth.origin.y_m) / res));
+        if (c < 0 || r < 0 || c >= truth.width || r >= truth.height) break;
+        seen[static_cast<std::size_t>(r) * truth.width + c] = 1;
+        if (truth.at(c, r) >= 65) break;
+      }
+    }
+  }
+  return seen;
 }
 
 }  // namespace aimbot::eval

@@ -14,6 +14,7 @@
 #include "aimbot/sim/groundtruth.hpp"
 #include "aimbot/sim/world_generator.hpp"
 #include "commands.hpp"
+#include "compare_pose_command.hpp"
 #include "run_scenario.hpp"
 #include "slam_command.hpp"
 #include "slam_eval_command.hpp"
@@ -30,7 +31,8 @@ const char* kUsage =
     "  aimbot world export WORLD.sdf --out DIR [--resolution M] [--spacing M]\n"
     "  aimbot world generate --seed N --out FILE.sdf\n"
     "  aimbot slam LOG.bag|LOG.clf --out DIR [--no-odometry] [--no-loop-closure]\n"
-    "  aimbot slam-eval TRAJECTORY.tum RELATIONS\n";
+    "  aimbot slam-eval TRAJECTORY.tum RELATIONS\n"
+    "  aimbot compare-pose SCENARIO.yaml\n";
 
 struct Args {
   std::vector<std::string> positional;
@@ -184,6 +186,10 @@ int main(int argc, char** argv) {
     if (cmd == "world") return cmd_world(argc, argv);
     if (cmd == "slam") return cmd_slam(argc, argv);
     if (cmd == "slam-eval") return cmd_slam_eval(argc, argv);
+    if (cmd == "compare-pose") {
+      if (argc != 3) throw InputError("command line: compare-pose takes one SCENARIO.yaml");
+      return aimbot::tools::compare_pose_command(argv[2]);
+    }
     std::fprintf(stderr, "aimbot: error: unknown command '%s' (see aimbot --help)\n", cmd.c_str());
     return 2;
   } catch (const InputError& e) {

@@ -11,7 +11,7 @@
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/io/tum.hpp"
 #include "aimbot/sim/groundtruth.hpp"
-#include "aimbot/stack/graph_slam.hpp"
+#include "aimbot/stack/mapping_pipeline.hpp"
 #include "aimbot/stack/wheel_odometry.hpp"
 #include "aimbot/eval/map_metrics.hpp"
 #include "drive_controller.hpp"
@@ -42,15 +42,16 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   simulator.pan_tilt().command(sc.capture.pan_deg * deg, sc.capture.tilt_deg * deg);
 
   std::vector<hal::StampedPose> truth, odom, camera_truth;
-  std::unique_ptr<stack::GraphSlam> slam;
+  std::unique_ptr<stack::MappingPipeline> slam;
   stack::WheelOdometry slam_odometry({robot.wheel_radius_m, robot.track_m, config.drive.encoder_counts_per_rev});
   const Eigen::Isometry3d& T_bl = robot.T_base_laser;
   const hal::Pose2 T_base_laser{T_bl.translation().x(), T_bl.translation().y(),
                                 std::atan2(T_bl.linear()(1, 0), T_bl.linear()(0, 0))};
   if (sc.slam.enabled) {
-    stack::GraphSlamOptions so;
-    so.loop_closure = sc.slam.loop_closure;
-    slam = std::make_unique<stack::GraphSlam>(so);
+    stack::MappingPipelineOptions po;
+    po.use_odometry = sc.slam.use_odometry;
+    po.slam.loop_closure = sc.slam.loop_closure;
+    slam = std::make_unique<stack::MappingPipeline>(T_base_laser, po);
   }
   SensorDigest digest;
   FrameWriter frames(opt.out_dir + "/frames", sc.capture.save_frames);
@@ -91,16 +92,16 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     }
     simulator.step();
     digest.add(simulator.drive_base().ticks());
-    if (auto scan = simulator.laser().take_scan()) {
-      digest.add(*scan);
-      if (slam) {
-        // The stack's view: the scan and the wheel odometry at its stamp.
-        const hal::Pose2 odom_now = slam_odometry.update(simulator.drive_base().ticks());
-        slam->add_scan(*scan, T_base_laser,
-                       sc.slam.use_odometry ? std::optional<hal::Pose2>(odom_now) : std::nullopt);
-      }
+    auto scan = simulator.laser().take_scan();
+    auto imu = simulator.imu().take_sample();
+    if (slam && (scan || imu)) {
+      // The stack's view: wheel odometry, IMU samples and scans.
+      slam->add_odometry(slam_odometry.update(simulator.drive_base().ticks()), simulator.time());
+      if (imu) slam->add_imu(*imu);
+      if (scan) slam->add_scan(*scan);
     }
-    if (auto imu = simulator.imu().take_sample()) digest.add(*imu);
+    if (scan) digest.add(*scan);
+    if (imu) digest.add(*imu);
     if (auto frame = simulator.camera().take_frame()) {
       digest.add(*frame);
       frames.write(*frame);
@@ -139,17 +140,25 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<eval::TrajectoryLayer> slam_layers;
   if (slam) {
     slam->finish();
-    const auto est = slam->trajectory();
+    const auto est = slam->slam().trajectory();
     io::write_tum(opt.out_dir + "/slam_trajectory.tum", est);
-    const hal::OccupancyGrid slam_map = slam->map();
+    const hal::OccupancyGrid slam_map = slam->slam().map();
     io::write_map(slam_map, opt.out_dir + "/slam_map.yaml");
     // Scans (25 Hz) and truth (10 Hz) share a stamp every 0.2 s.
     const eval::AteResult ate = eval::ate_se2(eval::associate(truth, est, 1e-6));
     report.set("slam_ate_se2_m", ate.rmse_m);
     report.set("slam_ate_max_m", ate.max_m);
-    report.set("slam_map_iou", eval::map_iou(grid, slam_map, ate.T_ref_est));
-    report.set("slam_loop_closures", static_cast<double>(slam->stats().loop_closures));
-    report.set("slam_local_fallbacks", static_cast<double>(slam->stats().local_fallbacks));
+    // Against the cells the LiDAR could have seen from the driven path (a
+    // hall seen only through its doors is not a mapping error).
+    std::vector<hal::StampedPose> every_half_second;
+    for (std::size_t i = 0; i < truth.size(); i += 5) every_half_second.push_back(truth[i]);
+    const auto seen = eval::observable_cells(grid, every_half_second, robot.T_footprint_laser(),
+                                             config.lidar.range_max_m,
+                                             config.lidar.fov_deg * M_PI / 180.0, 0.5 * M_PI / 180.0);
+    report.set("slam_map_iou", eval::map_iou(grid, slam_map, ate.T_ref_est, 1, &seen));
+    report.set("slam_map_iou_all_cells", eval::map_iou(grid, slam_map, ate.T_ref_est));
+    report.set("slam_loop_closures", static_cast<double>(slam->slam().stats().loop_closures));
+    report.set("ekf_magnetometer_rejected", slam->ekf().counters().magnetometer_rejected);
     slam_layers.push_back({"graph SLAM (aligned)", eval::transform(ate.T_ref_est, est), {30, 60, 220}});
   }
   for (const CriterionSpec& c : sc.criteria) report.criteria.push_back({c.metric, c.op, c.threshold, 0.0, false});

@@ -110,7 +110,7 @@ void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_la
   const bool match_now = moved_enough || !last_matched_ ||
                          moved(*last_matched_, options_.match_distance_m, options_.match_angle_rad);
   const std::vector<Eigen::Vector2d> match_points = thin(rec.points, options_.resolution_m);
-  if (!active_.empty() && match_now) {
+  if (options_.local_matching && !active_.empty() && match_now) {
     matched = active_.front();
     Submap& sm = *submaps_[static_cast<std::size_t>(matched)];
     const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
@@ -207,11 +207,19 @@ void GraphSlam::try_loop_closure(int node, const std::vector<Eigen::Vector2d>& p
     const MatchResult m = match_scan_wide(*sm.fine, *sm.coarse, pts, between(T_map_anchor, T_map_node),
                                           options_.loop_window, options_.loop_candidates);
     if (!m.ok || m.score < options_.loop_min_score) continue;
+    // A closure that would move the node farther than the drift can explain
+    // is an alias (another stretch of a look-alike corridor), not a loop.
+    const hal::Pose2 correction = between(between(T_map_anchor, T_map_node), m.pose);
+    if (std::hypot(correction.x_m, correction.y_m) > options_.loop_max_correction_m ||
+        std::abs(correction.yaw_rad) > options_.loop_max_correction_rad) {
+      ++stats_.loop_rejected;
+      continue;
+    }
     // A match that fixes translation in one direction only (a corridor seen
     // again) can slide along it: such closures are left out.
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(m.information.topLeftCorner<2, 2>());
     if (eig.eigenvalues().minCoeff() < options_.loop_min_conditioning * eig.eigenvalues().maxCoeff()) {
-      ++stats_.loop_degenerate;
+      ++stats_.loop_rejected;
       continue;
     }
     graph_.add_edge({sm.anchor, node, m.pose, m.information, true});

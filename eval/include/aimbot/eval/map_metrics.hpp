@@ -1,6 +1,9 @@
 // Occupancy map accuracy against a ground-truth grid.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include <Eigen/Geometry>
 
 #include "aimbot/hal/types.hpp"
@@ -15,7 +18,17 @@ namespace aimbot::eval {
 // offset is not a mapping error). Estimate cells that are known where the
 // truth is unknown (outside the building, within the truth grid) also join
 // the union.
+// `observable` (optional, truth-sized, non-zero = counted) restricts the
+// comparison to cells a sensor on the driven path could have seen.
 double map_iou(const hal::OccupancyGrid& truth, const hal::OccupancyGrid& estimate, const Eigen::Isometry3d& T_truth_est,
-               int occupied_tolerance_cells = 1);
+               int occupied_tolerance_cells = 1, const std::vector<std::uint8_t>* observable = nullptr);
+
+// Truth cells seen from the given poses (base frame, truth map frame) by a
+// planar range sensor at `T_base_sensor`: rays every `step_rad` over
+// `fov_rad` up to `range_m`, stopping at the first occupied cell (which is
+// seen). Evaluation only: it walks the ground-truth grid.
+std::vector<std::uint8_t> observable_cells(const hal::OccupancyGrid& truth, const std::vector<hal::StampedPose>& poses,
+                                           const Eigen::Isometry3d& T_base_sensor, double range_m, double fov_rad,
+                                           double step_rad);
 
 }  // namespace aimbot::eval

@@ -36,8 +36,11 @@ struct GraphSlamOptions {
   int keyframes_per_submap = 30;
   // A scan is matched once the robot moved this far since the last matched
   // scan (keyframes always are); in between, odometry carries the pose.
-  double match_distance_m = 0.0;  // every scan: best on the Intel log (0.026 m vs 0.034 m at 0.1 m)
-  double match_angle_rad = 0.0;
+  // false: trust the given odometry between loop closures (when it is an EKF
+  // already fusing a scan matcher and the IMU); submaps still serve loops.
+  bool local_matching = true;
+  double match_distance_m = 0.05;
+  double match_angle_rad = 0.03;
   // Front-end search around the prediction: coarse-to-fine, wide enough for
   // odometry that jumps (the MIT log's odometry turns 0.8 rad in one scan).
   SearchWindow local_window{0.35, 0.6, 0.0};
@@ -59,6 +62,9 @@ struct GraphSlamOptions {
   int loop_candidates = 6;
   double loop_min_score = 0.55;
   // Smallest / largest eigenvalue of the closure's translation information.
+  // Largest correction of the current estimate a closure may ask for.
+  double loop_max_correction_m = 1e9;
+  double loop_max_correction_rad = 1e9;
   double loop_min_conditioning = 0.0;  // off: on the corridor loop it removed needed closures
   int loop_min_node_gap = 1;  // keyframes between a submap's last node and the query
   int optimize_every_keyframes = 10;  // after a new loop edge
@@ -67,7 +73,7 @@ struct GraphSlamOptions {
 
 struct GraphSlamStats {
   std::size_t scans = 0, skipped_scans = 0, keyframes = 0, submaps = 0;
-  std::size_t local_fallbacks = 0, loop_searches = 0, loop_closures = 0, loop_degenerate = 0, optimizations = 0;
+  std::size_t local_fallbacks = 0, loop_searches = 0, loop_closures = 0, loop_rejected = 0, optimizations = 0;
 };
 
 class GraphSlam {

@@ -1,8 +1,8 @@
-# Graph SLAM on the corridor loop (issue 3): scan matching against submaps,
-# odometry edges through the featureless corridors, loop closure at the end.
+# The mapping pipeline on the corridor loop (issue 3): PLICP scan matcher +
+# EKF (odometry, gyro, gated magnetometer) + graph SLAM (submaps, loop closure, map).
 name: corridor_loop_slam
-description: Full corridor loop with graph SLAM on the simulated LiDAR and wheel odometry.
-world: ../../worlds/corridor_loop.sdf
+description: Full corridor loop, the mapping pipeline on the simulated LiDAR, wheel odometry and IMU.
+world: ../worlds/corridor_loop.sdf
 seed: 1
 duration_s: 400
 start: {x_m: 4.0, y_m: 1.0, yaw_deg: 0}
@@ -18,5 +18,5 @@ slam: {enabled: true}
 criteria:
   - {metric: drive_completed, op: "==", threshold: 1}
   - {metric: slam_ate_se2_m, op: "<=", threshold: 0.05}
-  - {metric: slam_map_iou, op: ">=", threshold: 0.90}
+  - {metric: slam_map_iou, op: ">=", threshold: 0.90}  # over the cells the LiDAR could see
   - {metric: slam_loop_closures, op: ">=", threshold: 1}
