@@ -7,6 +7,8 @@
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/io/tum.hpp"
 #include "aimbot/sim/simulator.hpp"
+#include "aimbot/sim/groundtruth.hpp"
+#include "aimbot/stack/amcl.hpp"
 #include "aimbot/stack/graph_slam.hpp"
 #include "aimbot/stack/mapping_pipeline.hpp"
 #include "aimbot/stack/pose_ekf.hpp"
@@ -54,6 +56,15 @@ int compare_pose_command(const std::string& scenario_path) {
   stack::GraphSlam slam;
   // The original robot's best pipeline: scan matcher + EKF + graph SLAM.
   stack::MappingPipeline pipeline(mount);
+  // Localization in the saved (here: ground-truth) map from the known start,
+  // fed by three odometry sources, as the original robot's AMCL comparison.
+  const sim::Scene scene(world, {});
+  const hal::OccupancyGrid map = sim::occupancy_slice(scene, T_fl.translation().z(), 0.05);
+  const Eigen::Matrix3d start_cov = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.03 * 0.03).asDiagonal();
+  stack::Amcl amcl_odo(map, mount), amcl_sm(map, mount), amcl_ekf(map, mount);
+  for (stack::Amcl* a : {&amcl_odo, &amcl_sm, &amcl_ekf}) a->initialize(sc.start, start_cov);
+  Track l_odo{"AMCL fed by wheel odometry", {}}, l_sm{"AMCL fed by the scan matcher alone", {}},
+      l_ekf{"AMCL fed by the EKF (scan matcher + odometry + IMU)", {}};
   hal::Pose2 matcher_pose;  // scan matcher alone: chained increments, zero-motion guesses
   Track truth{"ground truth", {}}, t_odo{"wheel odometry", {}}, t_sm{"scan matcher alone (no odometry)", {}},
       t_ekf{"EKF odometry + scan matcher + IMU", {}}, t_slam{"graph SLAM (odometry + submaps + loops)", {}};
@@ -113,6 +124,9 @@ int compare_pose_command(const std::string& scenario_path) {
     t_sm.add(t, matcher_pose);
     t_ekf.add(t, ekf.pose());
     t_slam.add(t, slam.current_pose());
+    l_odo.add(t, amcl_odo.update(odo_now, *scan).T_map_base);
+    l_sm.add(t, amcl_sm.update(matcher_pose, *scan).T_map_base);
+    l_ekf.add(t, amcl_ekf.update(ekf.pose(), *scan).T_map_base);
   }
   slam.finish();
   pipeline.finish();
@@ -134,6 +148,22 @@ int compare_pose_command(const std::string& scenario_path) {
   row(t_ekf.name, t_ekf.poses);
   row(t_slam.name, slam_final);
   row("scan matcher + EKF + graph SLAM (the pipeline)", pipeline.slam().trajectory());
+  std::printf("\n| localization (map frame, no alignment) | RMSE | max error | final error |\n|---|---|---|---|\n");
+  auto loc_row = [&](const Track& tr) {
+    double sum = 0, worst = 0, last = 0;
+    for (std::size_t i = 0; i < tr.poses.size(); ++i) {
+      // Truth rows are in the world frame; the map is the world's.
+      const Eigen::Vector3d tw = truth.poses[i].T.translation();
+      const double e = (tr.poses[i].T.translation() - tw).head<2>().norm();
+      sum += e * e;
+      worst = std::max(worst, e);
+      last = e;
+    }
+    std::printf("| %s | %.3f m | %.3f m | %.3f m |\n", tr.name, std::sqrt(sum / std::max<std::size_t>(1, tr.poses.size())), worst, last);
+  };
+  loc_row(l_odo);
+  loc_row(l_sm);
+  loc_row(l_ekf);
   return 0;
 }
 

@@ -9,7 +9,7 @@
 
 namespace aimbot::stack {
 
-LikelihoodField::LikelihoodField(const ProbabilityGrid& grid, double sigma_m, float occupied_log_odds)
+SubmapField::SubmapField(const ProbabilityGrid& grid, double sigma_m, float occupied_log_odds)
     : resolution_m_(grid.resolution_m()), max_distance_m_(3.0 * sigma_m) {
   const int r = static_cast<int>(std::ceil(max_distance_m_ / resolution_m_));
   x0_ = grid.min_cell().x() - r;
@@ -41,8 +41,8 @@ LikelihoodField::LikelihoodField(const ProbabilityGrid& grid, double sigma_m, fl
     cells_[i] = distance_[i] >= max_distance_m_ ? 0.0f : static_cast<float>(std::exp(-distance_[i] * distance_[i] * inv));
 }
 
-LikelihoodField LikelihoodField::max_pooled(int factor) const {
-  LikelihoodField c;
+SubmapField SubmapField::max_pooled(int factor) const {
+  SubmapField c;
   c.resolution_m_ = resolution_m_ * factor;
   c.max_distance_m_ = max_distance_m_;
   auto fdiv = [factor](int a) { return a >= 0 ? a / factor : -((-a + factor - 1) / factor); };
@@ -60,7 +60,7 @@ LikelihoodField LikelihoodField::max_pooled(int factor) const {
   return c;
 }
 
-double LikelihoodField::distance(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
+double SubmapField::distance(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
   // Cell centres sit at (i + 0.5) * res.
   const double gx = p.x() / resolution_m_ - 0.5, gy = p.y() / resolution_m_ - 0.5;
   const int ix = static_cast<int>(std::floor(gx)), iy = static_cast<int>(std::floor(gy));
@@ -96,7 +96,7 @@ double angular_step(const std::vector<Eigen::Vector2d>& points, double resolutio
 
 // Exhaustive search: for each rotation, integer cell offsets in a square.
 // Keeps the `keep` best candidates.
-std::vector<Candidate> search(const LikelihoodField& f, const std::vector<Eigen::Vector2d>& points,
+std::vector<Candidate> search(const SubmapField& f, const std::vector<Eigen::Vector2d>& points,
                               const hal::Pose2& centre, double linear_m, double angular_rad, double step_rad,
                               double w_t, double w_r, const hal::Pose2& prior, std::size_t keep) {
   const double res = f.resolution_m();
@@ -152,7 +152,7 @@ constexpr double kPointSigmaM = 0.05;
 constexpr double kDegenerateRatio = 0.05;
 constexpr double kDegeneratePriorInfo = 1e6;  // 1/m^2: 1 mm
 
-MatchResult refine(const LikelihoodField& f, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& start,
+MatchResult refine(const SubmapField& f, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& start,
                    const hal::Pose2& prior, const Eigen::Vector3d& prior_info, int iterations) {
   hal::Pose2 x = start;
   Eigen::Matrix3d H_points = Eigen::Matrix3d::Zero();
@@ -204,7 +204,7 @@ MatchResult refine(const LikelihoodField& f, const std::vector<Eigen::Vector2d>&
   return m;
 }
 
-double mean_likelihood(const LikelihoodField& f, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& x) {
+double mean_likelihood(const SubmapField& f, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& x) {
   const double c = std::cos(x.yaw_rad), s = std::sin(x.yaw_rad);
   double sum = 0.0;
   for (const auto& p : points) {
@@ -216,7 +216,7 @@ double mean_likelihood(const LikelihoodField& f, const std::vector<Eigen::Vector
 
 }  // namespace
 
-MatchResult match_scan(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
+MatchResult match_scan(const SubmapField& field, const std::vector<Eigen::Vector2d>& points,
                        const hal::Pose2& prediction, const MatchOptions& o) {
   MatchResult none;
   none.pose = prediction;
@@ -232,7 +232,7 @@ MatchResult match_scan(const LikelihoodField& field, const std::vector<Eigen::Ve
   return m;
 }
 
-MatchResult match_scan_wide(const LikelihoodField& fine, const LikelihoodField& coarse,
+MatchResult match_scan_wide(const SubmapField& fine, const SubmapField& coarse,
                             const std::vector<Eigen::Vector2d>& points, const hal::Pose2& prediction,
                             const SearchWindow& window, int candidates, double w_t, double w_r,
                             const Eigen::Vector3d& prior_info) {

@@ -14,14 +14,14 @@ struct GraphSlam::Submap {
   bool finished = false;
   std::vector<int> nodes;
   Eigen::Vector2d centre_sum = Eigen::Vector2d::Zero();  // of node positions in the anchor frame
-  std::unique_ptr<LikelihoodField> fine, coarse;
+  std::unique_ptr<SubmapField> fine, coarse;
   bool dirty = true;
   explicit Submap(double res) : grid(res) {}
   // Fine and max-pooled fields, rebuilt after the grid changed.
   void update_fields(double sigma) {
     if (!dirty && fine) return;
-    fine = std::make_unique<LikelihoodField>(grid, sigma);
-    coarse = std::make_unique<LikelihoodField>(fine->max_pooled(4));
+    fine = std::make_unique<SubmapField>(grid, sigma);
+    coarse = std::make_unique<SubmapField>(fine->max_pooled(4));
     dirty = false;
   }
 };

@@ -24,12 +24,12 @@ namespace aimbot::stack {
 // itself truncated at 3 sigma (the refinement minimizes it: a chamfer
 // distance whose gradient has unit length, so its Hessian is an honest
 // information matrix).
-class LikelihoodField {
+class SubmapField {
  public:
-  LikelihoodField(const ProbabilityGrid& grid, double sigma_m, float occupied_log_odds = 0.4f);
+  SubmapField(const ProbabilityGrid& grid, double sigma_m, float occupied_log_odds = 0.4f);
   // A coarser field whose cells hold the maximum of factor x factor cells, so
   // a coarse score bounds every fine score beneath it.
-  LikelihoodField max_pooled(int factor) const;
+  SubmapField max_pooled(int factor) const;
 
   double resolution_m() const { return resolution_m_; }
   float at(int ix, int iy) const {
@@ -47,7 +47,7 @@ class LikelihoodField {
   const float* row(int iy) const { return &cells_[static_cast<std::size_t>(iy - y0_) * static_cast<std::size_t>(width_)]; }
 
  private:
-  LikelihoodField() = default;
+  SubmapField() = default;
   double resolution_m_ = 0.05;
   int x0_ = 0, y0_ = 0, width_ = 0, height_ = 0;
   double max_distance_m_ = 0.15;
@@ -83,14 +83,14 @@ struct MatchResult {
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
 };
 
-MatchResult match_scan(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
+MatchResult match_scan(const SubmapField& field, const std::vector<Eigen::Vector2d>& points,
                        const hal::Pose2& prediction, const MatchOptions& options);
 
 // Loop-closure search over a wide window: coarse search on a max-pooled field,
 // then a fine search around the best coarse candidates, then refinement.
 // `translation_weight` / `rotation_weight` as in MatchOptions (0 for loop
 // closures: no preference for the prediction).
-MatchResult match_scan_wide(const LikelihoodField& fine, const LikelihoodField& coarse,
+MatchResult match_scan_wide(const SubmapField& fine, const SubmapField& coarse,
                             const std::vector<Eigen::Vector2d>& points, const hal::Pose2& prediction,
                             const SearchWindow& window, int candidates, double translation_weight = 0.0,
                             double rotation_weight = 0.0,
