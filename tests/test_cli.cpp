@@ -52,6 +52,19 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
 
 }
 
+TEST(Cli, SlamCommandsRejectBadLogsAndRelations) {
+  const std::string dir = aimbot::test::temp_dir("slam");
+  expect_one_line_error(run("slam " + dir + "/none.clf --out " + dir + "/o", dir), {"none.clf"});
+  aimbot::test::write_file(dir + "/bad.clf", "FLASER 3 1.0 2.0\n");
+  expect_one_line_error(run("slam " + dir + "/bad.clf --out " + dir + "/o", dir), {"bad.clf", "line 1"});
+  aimbot::test::write_file(dir + "/junk.bag", "not a bag at all");
+  expect_one_line_error(run("slam " + dir + "/junk.bag --out " + dir + "/o", dir), {"junk.bag"});
+  aimbot::test::write_file(dir + "/t.tum", "1.0 0 0 0 0 0 0 1\n2.0 1 0 0 0 0 0 1\n");
+  aimbot::test::write_file(dir + "/r.txt", "1.0 2.0 1 0 0 0 0\n");
+  expect_one_line_error(run("slam-eval " + dir + "/t.tum " + dir + "/r.txt", dir), {"r.txt", "line 1"});
+  expect_one_line_error(run("slam " + dir + "/bad.clf --out " + dir + "/o --front-end magic", dir), {"--front-end"});
+}
+
 TEST(Cli, SenseWritesEveryReading) {
   const std::string dir = aimbot::test::temp_dir("sense");
   aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));

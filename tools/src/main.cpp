@@ -30,7 +30,7 @@ const char* kUsage =
     "  aimbot sense WORLD.sdf --pose X Y YAW_DEG --out DIR [--pan DEG] [--tilt DEG] [--seed N]\n"
     "  aimbot world export WORLD.sdf --out DIR [--resolution M] [--spacing M]\n"
     "  aimbot world generate --seed N --out FILE.sdf\n"
-    "  aimbot slam LOG.bag|LOG.clf --out DIR [--no-odometry] [--no-loop-closure]\n"
+    "  aimbot slam LOG.bag|LOG.clf --out DIR [--front-end graph|pipeline] [--no-odometry] [--no-loop-closure]\n"
     "  aimbot slam-eval TRAJECTORY.tum RELATIONS\n"
     "  aimbot compare-pose SCENARIO.yaml\n";
 
@@ -127,13 +127,14 @@ int cmd_sense(int argc, char** argv) {
 }
 
 int cmd_slam(int argc, char** argv) {
-  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--no-odometry", 0}, {"--no-loop-closure", 0}});
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--no-odometry", 0}, {"--no-loop-closure", 0}, {"--front-end", 1}});
   if (a.positional.size() != 1) throw InputError("command line: slam takes one LOG (ROS 1 bag or CARMEN log)");
   aimbot::tools::SlamCommandOptions o;
   o.log_path = a.positional[0];
   o.out_dir = a.need("--out");
   o.use_odometry = a.flag("--no-odometry") == nullptr;
   o.loop_closure = a.flag("--no-loop-closure") == nullptr;
+  if (a.flag("--front-end")) o.front_end = a.need("--front-end");
   return aimbot::tools::slam_command(o);
 }
 

@@ -8,23 +8,46 @@
 #include "aimbot/io/laser_log.hpp"
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/io/tum.hpp"
+#include "aimbot/hal/error.hpp"
 #include "aimbot/stack/graph_slam.hpp"
+#include "aimbot/stack/mapping_pipeline.hpp"
 
 namespace aimbot::tools {
 
 int slam_command(const SlamCommandOptions& o) {
+  // Options first: a typo must not cost a minute of log reading.
+  if (o.front_end != "graph" && o.front_end != "pipeline")
+    throw InputError("command line: --front-end must be 'graph' or 'pipeline'");
   const auto t0 = std::chrono::steady_clock::now();
   const io::LaserLog log = io::read_laser_log(o.log_path);
   const auto t1 = std::chrono::steady_clock::now();
 
-  stack::GraphSlamOptions options;
-  options.loop_closure = o.loop_closure;
-  stack::GraphSlam slam(options);
   // The benchmark logs give the laser's pose as the robot's: mount at origin.
   const hal::Pose2 T_base_laser{};
-  for (const io::LaserLogRecord& r : log.records)
-    slam.add_scan(r.scan, T_base_laser, (o.use_odometry && r.has_odom) ? std::optional<hal::Pose2>(r.odom) : std::nullopt);
-  slam.finish();
+  stack::GraphSlamOptions options;
+  options.loop_closure = o.loop_closure;
+  std::unique_ptr<stack::GraphSlam> graph;
+  std::unique_ptr<stack::MappingPipeline> pipeline;
+  if (o.front_end == "pipeline") {
+    stack::MappingPipelineOptions po;
+    po.use_odometry = o.use_odometry;
+    po.use_imu = false;  // the logs have none
+    po.slam.loop_closure = o.loop_closure;
+    pipeline = std::make_unique<stack::MappingPipeline>(T_base_laser, po);
+  } else {
+    graph = std::make_unique<stack::GraphSlam>(options);
+  }
+  for (const io::LaserLogRecord& r : log.records) {
+    if (pipeline) {
+      if (r.has_odom) pipeline->add_odometry(r.odom, r.scan.stamp);
+      pipeline->add_scan(r.scan);
+    } else {
+      graph->add_scan(r.scan, T_base_laser, (o.use_odometry && r.has_odom) ? std::optional<hal::Pose2>(r.odom) : std::nullopt);
+    }
+  }
+  if (pipeline) pipeline->finish();
+  else graph->finish();
+  const stack::GraphSlam& slam = pipeline ? pipeline->slam() : *graph;
   const auto t2 = std::chrono::steady_clock::now();
 
   std::filesystem::create_directories(o.out_dir);

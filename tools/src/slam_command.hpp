@@ -11,6 +11,9 @@ struct SlamCommandOptions {
   std::string out_dir;
   bool use_odometry = true;
   bool loop_closure = true;
+  // "graph": graph SLAM matching every scan against submaps (default);
+  // "pipeline": PLICP scan matcher + EKF, graph SLAM for loops and the map.
+  std::string front_end = "graph";
 };
 
 int slam_command(const SlamCommandOptions& options);
