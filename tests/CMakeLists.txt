@@ -73,3 +73,6 @@ target_link_libraries(test_pose_ekf PRIVATE aimbot_stack_estimation aimbot_stack
 
 aimbot_test(test_amcl test_amcl.cpp)
 target_link_libraries(test_amcl PRIVATE aimbot_stack_localization aimbot_stack_odometry aimbot_sim aimbot_tools)
+
+aimbot_test(test_replay_backend test_replay_backend.cpp)
+target_link_libraries(test_replay_backend PRIVATE aimbot_hal_replay)

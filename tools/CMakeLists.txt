@@ -12,7 +12,7 @@ add_library(aimbot_tools
 target_include_directories(aimbot_tools PUBLIC src)
 target_compile_definitions(aimbot_tools PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(aimbot_tools
-  PUBLIC aimbot_sim aimbot_eval aimbot_io aimbot_stack_odometry aimbot_stack_pipeline aimbot_stack_localization yaml-cpp
+  PUBLIC aimbot_sim aimbot_eval aimbot_io aimbot_stack_odometry aimbot_stack_pipeline aimbot_stack_localization aimbot_hal_replay yaml-cpp
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 aimbot_warnings(aimbot_tools)
 

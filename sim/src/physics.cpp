@@ -143,6 +143,15 @@ hal::Pose2 BaseDynamics::pose() const {
   return hal::Pose2{T.getOrigin().x(), T.getOrigin().y(), yaw};
 }
 
+void BaseDynamics::teleport(const hal::Pose2& p) {
+  const btTransform T(btQuaternion(btVector3(0, 0, 1), p.yaw_rad), btVector3(p.x_m, p.y_m, impl_->body_center_z));
+  impl_->robot->setWorldTransform(T);
+  impl_->robot->getMotionState()->setWorldTransform(T);
+  impl_->robot->setLinearVelocity(btVector3(0, 0, 0));
+  impl_->robot->setAngularVelocity(btVector3(0, 0, 0));
+  body_velocity_.setZero();
+}
+
 void BaseDynamics::step(double dt_s, double t_end_s, double left_wheel_radps, double right_wheel_radps, Rng& rng) {
   // Slip: first-order Gauss-Markov so it wanders slowly like real floors.
   const double a = std::exp(-dt_s / drive_.slip_tau_s);

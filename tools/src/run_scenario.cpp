@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "aimbot/eval/report.hpp"
 #include "aimbot/eval/trajectory_metrics.hpp"
@@ -11,6 +12,7 @@
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/io/tum.hpp"
 #include "aimbot/sim/groundtruth.hpp"
+#include "aimbot/stack/amcl.hpp"
 #include "aimbot/stack/mapping_pipeline.hpp"
 #include "aimbot/stack/wheel_odometry.hpp"
 #include "aimbot/eval/map_metrics.hpp"
@@ -44,9 +46,30 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<hal::StampedPose> truth, odom, camera_truth;
   std::unique_ptr<stack::MappingPipeline> slam;
   stack::WheelOdometry slam_odometry({robot.wheel_radius_m, robot.track_m, config.drive.encoder_counts_per_rev});
+  stack::WheelOdometry amcl_odometry({robot.wheel_radius_m, robot.track_m, config.drive.encoder_counts_per_rev});
   const Eigen::Isometry3d& T_bl = robot.T_base_laser;
   const hal::Pose2 T_base_laser{T_bl.translation().x(), T_bl.translation().y(),
                                 std::atan2(T_bl.linear()(1, 0), T_bl.linear()(0, 0))};
+  // Localization in the saved map (the world's ground-truth grid).
+  const hal::OccupancyGrid grid = sim::occupancy_slice(simulator.scene(), robot.T_footprint_laser().translation().z(), 0.05);
+  std::unique_ptr<stack::Amcl> amcl;
+  std::unique_ptr<stack::MappingPipeline> amcl_feed;
+  struct LocalizationLog {
+    double converged_after_m = std::numeric_limits<double>::quiet_NaN();
+    double recovered_after_m = std::numeric_limits<double>::quiet_NaN();
+    double kidnap_distance_m = -1.0;
+    double sum_sq = 0.0, max_m = 0.0;
+    int tracked = 0;
+    bool tracking = false;
+  } loc;
+  if (sc.localization.enabled) {
+    amcl = std::make_unique<stack::Amcl>(grid, T_base_laser);
+    if (sc.localization.global_start) amcl->initialize_global();
+    else amcl->initialize(sc.start, Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.03 * 0.03).asDiagonal());
+    stack::MappingPipelineOptions po;
+    po.run_slam = false;
+    amcl_feed = std::make_unique<stack::MappingPipeline>(T_base_laser, po);
+  }
   if (sc.slam.enabled) {
     stack::MappingPipelineOptions po;
     po.use_odometry = sc.slam.use_odometry;
@@ -100,6 +123,40 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
       if (imu) slam->add_imu(*imu);
       if (scan) slam->add_scan(*scan);
     }
+    if (amcl && (scan || imu)) {
+      const hal::Pose2 odom_now = amcl_odometry.update(simulator.drive_base().ticks());
+      amcl_feed->add_odometry(odom_now, simulator.time());
+      if (imu) amcl_feed->add_imu(*imu);
+      if (scan) {
+        amcl_feed->add_scan(*scan);
+        const hal::Pose2 feed = sc.localization.feed == "ekf" ? amcl_feed->fused_pose() : odom_now;
+        const stack::LocalizationEstimate est = amcl->update(feed, *scan);
+        // Evaluation: the estimate against the truth (never fed back).
+        const hal::Pose2 truth_now = simulator.true_pose();
+        const double err = std::hypot(est.T_map_base.x_m - truth_now.x_m, est.T_map_base.y_m - truth_now.y_m);
+        const double yaw_err = std::abs(std::remainder(est.T_map_base.yaw_rad - truth_now.yaw_rad, 2 * M_PI));
+        const bool good = est.converged && err <= 0.1 && yaw_err <= 3.0 * M_PI / 180.0;
+        const double travelled = simulator.true_distance_m();
+        if (loc.kidnap_distance_m < 0) {
+          if (good && std::isnan(loc.converged_after_m)) loc.converged_after_m = travelled;
+        } else if (good && std::isnan(loc.recovered_after_m)) {
+          loc.recovered_after_m = travelled - loc.kidnap_distance_m;
+        }
+        loc.tracking = !std::isnan(loc.kidnap_distance_m < 0 ? loc.converged_after_m : loc.recovered_after_m);
+        if (loc.tracking) {
+          loc.sum_sq += err * err;
+          loc.max_m = std::max(loc.max_m, err);
+          ++loc.tracked;
+        }
+      }
+    }
+    if (amcl && sc.localization.kidnap_at_s >= 0 && loc.kidnap_distance_m < 0 &&
+        simulator.time() >= sc.localization.kidnap_at_s) {
+      simulator.teleport(sc.localization.kidnap_to);
+      loc.kidnap_distance_m = simulator.true_distance_m();
+      waypoint = std::min<std::size_t>(static_cast<std::size_t>(sc.localization.kidnap_resume_waypoint),
+                                       sc.drive.waypoints_m.size() - 1);
+    }
     if (scan) digest.add(*scan);
     if (imu) digest.add(*imu);
     if (auto frame = simulator.camera().take_frame()) {
@@ -134,9 +191,13 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   // The digest as two exact 32-bit halves (JSON numbers are doubles).
   report.set("sensor_digest_hi", static_cast<double>(digest.value() >> 32));
   report.set("sensor_digest_lo", static_cast<double>(digest.value() & 0xFFFFFFFFu));
-  // Ground-truth map at the LiDAR's height (evaluation only).
-  const hal::OccupancyGrid grid = sim::occupancy_slice(simulator.scene(), robot.T_footprint_laser().translation().z(), 0.05);
   io::write_map(grid, opt.out_dir + "/groundtruth_map.yaml");
+  if (amcl) {
+    report.set("amcl_converged_after_m", loc.converged_after_m);
+    if (sc.localization.kidnap_at_s >= 0) report.set("amcl_recovered_after_m", loc.recovered_after_m);
+    report.set("amcl_tracking_rmse_m", loc.tracked ? std::sqrt(loc.sum_sq / loc.tracked) : std::numeric_limits<double>::quiet_NaN());
+    report.set("amcl_tracking_max_m", loc.tracked ? loc.max_m : std::numeric_limits<double>::quiet_NaN());
+  }
   std::vector<eval::TrajectoryLayer> slam_layers;
   if (slam) {
     slam->finish();

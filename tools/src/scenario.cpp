@@ -131,6 +131,19 @@ Scenario load_scenario(const std::string& path) {
   s.slam.enabled = slam.boolean("enabled", false);
   s.slam.use_odometry = slam.boolean("use_odometry", true);
   s.slam.loop_closure = slam.boolean("loop_closure", true);
+  const CheckedYaml loc = y.child("localization");
+  s.localization.enabled = loc.boolean("enabled", false);
+  s.localization.global_start = loc.boolean("global_start", false);
+  s.localization.feed = loc.string("feed", "ekf");
+  if (s.localization.feed != "ekf" && s.localization.feed != "odometry")
+    throw input_error(path, "localization.feed", "must be 'ekf' or 'odometry'");
+  if (loc.has("kidnap")) {
+    const CheckedYaml k = loc.child("kidnap");
+    s.localization.kidnap_at_s = k.number("at_s", 0.0, 1e6);
+    s.localization.kidnap_to = {k.number("x_m", -1e4, 1e4), k.number("y_m", -1e4, 1e4),
+                                k.number("yaw_deg", 0.0, -360.0, 360.0) * M_PI / 180.0};
+    s.localization.kidnap_resume_waypoint = k.integer("resume_waypoint", 0, 0, 100000);
+  }
 
   for (const CheckedYaml& o : y.child_list("obstacles")) {
     sim::MovingObstacle m;

@@ -42,6 +42,18 @@ struct SlamRun {
   bool loop_closure = true;
 };
 
+// Runs AMCL in the world's ground-truth map (the saved map), fed by the
+// EKF or wheel odometry, from a known or unknown start, optionally with a
+// kidnapping (the robot is carried elsewhere without odometry noticing).
+struct LocalizationRun {
+  bool enabled = false;
+  bool global_start = false;
+  std::string feed = "ekf";  // "ekf" or "odometry"
+  double kidnap_at_s = -1.0;
+  hal::Pose2 kidnap_to;
+  double kidnap_resume_waypoint = 0;  // index of the waypoint to drive to after the kidnapping
+};
+
 struct Scenario {
   std::string path;
   std::string name;
@@ -54,6 +66,7 @@ struct Scenario {
   DriveScript drive;
   CameraCapture capture;
   SlamRun slam;
+  LocalizationRun localization;
   std::vector<sim::MovingObstacle> obstacles;
   std::vector<CriterionSpec> criteria;
 };

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "aimbot/io/laser_log.hpp"
+#include "aimbot/hal/replay_backend.hpp"
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/io/tum.hpp"
 #include "aimbot/hal/error.hpp"
@@ -19,7 +19,8 @@ int slam_command(const SlamCommandOptions& o) {
   if (o.front_end != "graph" && o.front_end != "pipeline")
     throw InputError("command line: --front-end must be 'graph' or 'pipeline'");
   const auto t0 = std::chrono::steady_clock::now();
-  const io::LaserLog log = io::read_laser_log(o.log_path);
+  hal::ReplayBackend replay = hal::ReplayBackend::open(o.log_path);
+  const hal::RobotInterfaces robot = replay.interfaces();
   const auto t1 = std::chrono::steady_clock::now();
 
   // The benchmark logs give the laser's pose as the robot's: mount at origin.
@@ -37,12 +38,16 @@ int slam_command(const SlamCommandOptions& o) {
   } else {
     graph = std::make_unique<stack::GraphSlam>(options);
   }
-  for (const io::LaserLogRecord& r : log.records) {
+  // The stack sees the log only through the replay backend's HAL roles.
+  while (replay.advance()) {
+    const std::optional<hal::LaserScan> scan = robot.laser->take_scan();
+    if (!scan) continue;
+    const std::optional<hal::Pose2> odom = o.use_odometry ? robot.odometry->pose() : std::nullopt;
     if (pipeline) {
-      if (r.has_odom) pipeline->add_odometry(r.odom, r.scan.stamp);
-      pipeline->add_scan(r.scan);
+      if (odom) pipeline->add_odometry(*odom, robot.clock->now());
+      pipeline->add_scan(*scan);
     } else {
-      graph->add_scan(r.scan, T_base_laser, (o.use_odometry && r.has_odom) ? std::optional<hal::Pose2>(r.odom) : std::nullopt);
+      graph->add_scan(*scan, T_base_laser, odom);
     }
   }
   if (pipeline) pipeline->finish();
@@ -55,7 +60,7 @@ int slam_command(const SlamCommandOptions& o) {
   io::write_map(slam.map(), o.out_dir + "/map.yaml");
   const double read_s = std::chrono::duration<double>(t1 - t0).count();
   const double slam_s = std::chrono::duration<double>(t2 - t1).count();
-  const double span_s = log.records.empty() ? 0.0 : log.records.back().scan.stamp - log.records.front().scan.stamp;
+  const double span_s = replay.span_s();
   const auto& st = slam.stats();
   char json[1024];
   std::snprintf(json, sizeof json,

@@ -69,7 +69,7 @@ void MappingPipeline::add_scan(const hal::LaserScan& scan) {
   matcher_.set_reference(scan);
   have_reference_ = true;
   odom_at_scan_ = odom_now;
-  slam_.add_scan(scan, mount_, ekf_.pose());
+  if (options_.run_slam) slam_.add_scan(scan, mount_, ekf_.pose());
 }
 
 }  // namespace aimbot::stack

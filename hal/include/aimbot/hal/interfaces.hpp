@@ -50,6 +50,15 @@ class Imu {
   virtual std::optional<ImuSample> take_sample() = 0;
 };
 
+// Odometry that a backend delivers already integrated (ROS /odom, CARMEN
+// ODOM): the base pose in the odom frame at the newest reading. Backends with
+// raw encoders (DriveBase::ticks) may leave it out.
+class Odometry {
+ public:
+  virtual ~Odometry() = default;
+  virtual std::optional<Pose2> pose() const = 0;
+};
+
 class PanTilt {
  public:
   virtual ~PanTilt() = default;

@@ -18,6 +18,7 @@ struct RobotInterfaces {
   RgbdCamera* camera = nullptr;
   Imu* imu = nullptr;
   PanTilt* pan_tilt = nullptr;
+  Odometry* odometry = nullptr;  // integrated odometry (replay of recorded logs)
 };
 
 enum class Backend { kSim, kReplay, kReal };

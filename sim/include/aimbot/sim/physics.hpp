@@ -59,6 +59,8 @@ class BaseDynamics {
   void step(double dt_s, double t_end_s, double left_wheel_radps, double right_wheel_radps, Rng& rng);
 
   hal::Pose2 pose() const;
+  // Puts the body at `pose` at rest (a kidnapping in a test harness).
+  void teleport(const hal::Pose2& pose);
   // Body-frame twist (vx, vy, wz) over the last step, from the body's motion.
   Eigen::Vector3d body_velocity() const { return body_velocity_; }
   int collision_count() const { return collisions_; }

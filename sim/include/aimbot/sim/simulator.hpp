@@ -48,6 +48,10 @@ class Simulator {
   std::int64_t step_index() const { return step_index_; }
   double dt_s() const { return dt_s_; }
 
+  // Test harness only: carries the robot to `pose` (the wheels do not turn,
+  // so odometry does not see it: a kidnapping).
+  void teleport(const hal::Pose2& pose) { base_.teleport(pose); }
+
   // Renders a camera frame at the current state (delivered via camera()).
   void trigger_camera();
 

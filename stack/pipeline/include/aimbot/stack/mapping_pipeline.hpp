@@ -20,6 +20,7 @@ struct MappingPipelineOptions {
   GraphSlamOptions slam = default_slam_options();
   bool use_odometry = true;
   bool use_imu = true;
+  bool run_slam = true;  // false: scan matcher + EKF only (e.g. to feed AMCL)
   static GraphSlamOptions default_slam_options();
 };
 
