@@ -76,3 +76,6 @@ target_link_libraries(test_amcl PRIVATE aimbot_stack_localization aimbot_stack_o
 
 aimbot_test(test_replay_backend test_replay_backend.cpp)
 target_link_libraries(test_replay_backend PRIVATE aimbot_hal_replay)
+
+aimbot_test(test_correlative_matcher test_correlative_matcher.cpp)
+target_link_libraries(test_correlative_matcher PRIVATE aimbot_stack_slam)
