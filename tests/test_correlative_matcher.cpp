@@ -90,10 +90,13 @@ TEST(CorrelativeMatcher, WideSearchFindsTheBruteForceBestCell) {
         if (s > best) { best = s; arg = {x, y, yaw}; }
       }
   const MatchResult m = match_scan_wide(fine, fine.max_pooled(4), pts, {0.5 + 0.6, -0.3 - 0.5, 0.2 + 0.3}, {1.0, 0.5, 0.0}, 6);
-  EXPECT_NEAR(m.pose.x_m, arg.x_m, 0.05);
-  EXPECT_NEAR(m.pose.y_m, arg.y_m, 0.05);
-  EXPECT_NEAR(wrap_angle(m.pose.yaw_rad - arg.yaw_rad), 0.0, 0.01);
-  EXPECT_NEAR(m.pose.x_m, truth.x_m, 0.02);  // and the brute force's best is the truth
+  // Within one lattice step of the brute-force best, and refined to the truth.
+  EXPECT_NEAR(m.pose.x_m, arg.x_m, 0.051);
+  EXPECT_NEAR(m.pose.y_m, arg.y_m, 0.051);
+  EXPECT_NEAR(wrap_angle(m.pose.yaw_rad - arg.yaw_rad), 0.0, M_PI / 360 + 0.003);
+  EXPECT_NEAR(m.pose.x_m, truth.x_m, 0.01);
+  EXPECT_NEAR(m.pose.y_m, truth.y_m, 0.01);
+  EXPECT_NEAR(wrap_angle(m.pose.yaw_rad - truth.yaw_rad), 0.0, 0.003);
 }
 
 TEST(CorrelativeMatcher, ACorridorsAxisStaysAtThePrediction) {

@@ -219,6 +219,8 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     report.set("slam_map_iou", eval::map_iou(grid, slam_map, ate.T_ref_est, 1, &seen));
     report.set("slam_map_iou_all_cells", eval::map_iou(grid, slam_map, ate.T_ref_est));
     report.set("slam_loop_closures", static_cast<double>(slam->slam().stats().loop_closures));
+    report.set("slam_loop_searches", static_cast<double>(slam->slam().stats().loop_searches));
+    report.set("slam_loop_rejected", static_cast<double>(slam->slam().stats().loop_rejected));
     report.set("ekf_magnetometer_rejected", slam->ekf().counters().magnetometer_rejected);
     slam_layers.push_back({"graph SLAM (aligned)", eval::transform(ate.T_ref_est, est), {30, 60, 220}});
   }

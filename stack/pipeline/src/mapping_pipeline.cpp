@@ -6,9 +6,8 @@ namespace aimbot::stack {
 
 GraphSlamOptions MappingPipelineOptions::default_slam_options() {
   GraphSlamOptions o;
-  // The EKF already fuses the scan matcher: SLAM trusts it between loop
-  // closures instead of re-matching every scan against submaps.
-  o.local_matching = false;
+  // The EKF's pose is the prediction for scan-to-submap matching.
+  o.local_matching = true;
   o.odom_sigma_xy_floor_m = 0.005;
   o.odom_sigma_xy_per_m = 0.01;
   o.odom_sigma_yaw_floor_rad = 0.002;
@@ -16,7 +15,7 @@ GraphSlamOptions MappingPipelineOptions::default_slam_options() {
   // With EKF-grade drift the loop search can be narrow, and closures that fix
   // translation in one direction only (a corridor seen again) are left out.
   o.loop_window = {0.5, 0.1, 0.0};
-  o.loop_min_conditioning = 0.1;
+  o.loop_min_conditioning = 0.02;
   o.loop_max_correction_m = 0.25;
   o.loop_max_correction_rad = 0.05;
   // Only places visited again after a while close loops: the EKF already

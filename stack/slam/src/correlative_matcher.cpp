@@ -18,23 +18,68 @@ SubmapField::SubmapField(const ProbabilityGrid& grid, double sigma_m, float occu
   height_ = grid.size().y() + 2 * r;
   if (grid.empty()) width_ = height_ = 0;
   distance_.assign(static_cast<std::size_t>(width_) * height_, static_cast<float>(max_distance_m_));
-  // Splat a disc of distances around every occupied cell (keep the minimum):
-  // exact within the truncation radius, O(occupied * r^2).
-  std::vector<float> kernel;
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) kernel.push_back(static_cast<float>(std::hypot(dx, dy) * resolution_m_));
+  nearest_.assign(distance_.size(), -1);
+  // Surface elements: the mean hit of every occupied cell.
+  std::vector<Eigen::Vector2i> surfel_cell;
   for (int iy = grid.min_cell().y(); iy < grid.min_cell().y() + grid.size().y(); ++iy)
     for (int ix = grid.min_cell().x(); ix < grid.min_cell().x() + grid.size().x(); ++ix) {
       if (grid.log_odds(ix, iy) <= occupied_log_odds) continue;
-      std::size_t k = 0;
-      for (int dy = -r; dy <= r; ++dy) {
-        float* row = &distance_[static_cast<std::size_t>(iy + dy - y0_) * width_];
-        for (int dx = -r; dx <= r; ++dx, ++k) {
-          float& d = row[ix + dx - x0_];
-          d = std::min(d, kernel[k]);
+      Eigen::Vector2d m;
+      if (!grid.mean_hit(ix, iy, &m)) m = Eigen::Vector2d((ix + 0.5) * resolution_m_, (iy + 0.5) * resolution_m_);
+      surfels_.push_back({m.cast<float>(), Eigen::Vector2f::Zero()});
+      surfel_cell.emplace_back(ix, iy);
+    }
+  // Index of surfels by cell for the normal fit.
+  std::vector<std::int32_t> by_cell(distance_.size(), -1);
+  for (std::size_t k = 0; k < surfels_.size(); ++k)
+    by_cell[static_cast<std::size_t>(surfel_cell[k].y() - y0_) * width_ + (surfel_cell[k].x() - x0_)] = static_cast<std::int32_t>(k);
+  for (std::size_t k = 0; k < surfels_.size(); ++k) {
+    // Normal from the surfels within two cells (PCA); none at corners and clutter.
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    int n = 0;
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const int x = surfel_cell[k].x() + dx - x0_, y = surfel_cell[k].y() + dy - y0_;
+        if (x < 0 || y < 0 || x >= width_ || y >= height_) continue;
+        const std::int32_t j = by_cell[static_cast<std::size_t>(y) * width_ + x];
+        if (j < 0) continue;
+        const Eigen::Vector2d q = surfels_[static_cast<std::size_t>(j)].point.cast<double>();
+        mean += q;
+        cov += q * q.transpose();
+        ++n;
+      }
+    // Too few neighbours (the ragged end of what a scan reached, a lone
+    // reading): no surface to match against, or it would fake a feature.
+    if (n < 3) {
+      surfels_[k].usable = false;
+      continue;
+    }
+    mean /= n;
+    cov = cov / n - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+    if (eig.eigenvalues()(0) > 0.1 * eig.eigenvalues()(1)) continue;  // not a line: a corner (point to point)
+    surfels_[k].normal = eig.eigenvectors().col(0).cast<float>();
+  }
+  // Distances from every cell centre to the nearest surfel within the radius.
+  for (std::size_t k = 0; k < surfels_.size(); ++k) {
+    const Eigen::Vector2i c = surfel_cell[k];
+    const Eigen::Vector2f m = surfels_[k].point;
+    for (int dy = -r; dy <= r; ++dy) {
+      const int y = c.y() + dy - y0_;
+      for (int dx = -r; dx <= r; ++dx) {
+        const int x = c.x() + dx - x0_;
+        const std::size_t f = static_cast<std::size_t>(y) * width_ + x;
+        const Eigen::Vector2f centre(static_cast<float>((c.x() + dx + 0.5) * resolution_m_),
+                                     static_cast<float>((c.y() + dy + 0.5) * resolution_m_));
+        const float d = (centre - m).norm();
+        if (d < distance_[f]) {
+          distance_[f] = d;
+          nearest_[f] = static_cast<std::int32_t>(k);
         }
       }
     }
+  }
   cells_.resize(distance_.size());
   const double inv = 1.0 / (2.0 * sigma_m * sigma_m);
   for (std::size_t i = 0; i < cells_.size(); ++i)
@@ -58,6 +103,14 @@ SubmapField SubmapField::max_pooled(int factor) const {
       v = std::max(v, cells_[static_cast<std::size_t>(y) * width_ + x]);
     }
   return c;
+}
+
+const SubmapField::Surfel* SubmapField::nearest_surfel(const Eigen::Vector2d& p) const {
+  const int x = static_cast<int>(std::floor(p.x() / resolution_m_)) - x0_;
+  const int y = static_cast<int>(std::floor(p.y() / resolution_m_)) - y0_;
+  if (x < 0 || y < 0 || x >= width_ || y >= height_ || nearest_.empty()) return nullptr;
+  const std::int32_t k = nearest_[static_cast<std::size_t>(y) * width_ + x];
+  return k < 0 ? nullptr : &surfels_[static_cast<std::size_t>(k)];
 }
 
 double SubmapField::distance(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
@@ -165,12 +218,24 @@ MatchResult refine(const SubmapField& f, const std::vector<Eigen::Vector2d>& poi
     inliers = 0;
     for (const auto& p : points) {
       const Eigen::Vector2d q(c * p.x() - s * p.y() + x.x_m, s * p.x() + c * p.y() + x.y_m);
-      Eigen::Vector2d grad;
-      const double d = f.distance(q, &grad);
-      if (d >= f.max_distance_m() * 0.999) continue;  // no surface nearby: no information
-      const Eigen::Vector3d J(grad.x(), grad.y(), grad.x() * (-s * p.x() - c * p.y()) + grad.y() * (c * p.x() - s * p.y()));
-      H += w * J * J.transpose();
-      g += w * J * d;
+      const SubmapField::Surfel* sf = f.nearest_surfel(q);
+      if (!sf || !sf->usable) continue;  // no surface nearby: no information
+      const Eigen::Vector2d e = q - sf->point.cast<double>();
+      if (e.norm() >= f.max_distance_m()) continue;
+      const Eigen::Vector2d dq_dth(-s * p.x() - c * p.y(), c * p.x() - s * p.y());
+      if (sf->normal.squaredNorm() > 0.5f) {
+        // Point to line (the surface through the surfel).
+        const Eigen::Vector2d n = sf->normal.cast<double>();
+        const Eigen::Vector3d J(n.x(), n.y(), n.dot(dq_dth));
+        H += w * J * J.transpose();
+        g += w * J * n.dot(e);
+      } else {
+        // Corners and clutter: point to point.
+        Eigen::Matrix<double, 2, 3> J;
+        J << 1, 0, dq_dth.x(), 0, 1, dq_dth.y();
+        H += w * J.transpose() * J;
+        g += w * J.transpose() * e;
+      }
       ++inliers;
     }
     H_points = H;

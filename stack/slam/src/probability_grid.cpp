@@ -12,6 +12,14 @@ Eigen::Vector2i ProbabilityGrid::cell_of(const Eigen::Vector2d& p) const {
   return {static_cast<int>(std::floor(p.x() / resolution_m_)), static_cast<int>(std::floor(p.y() / resolution_m_))};
 }
 
+bool ProbabilityGrid::mean_hit(int ix, int iy, Eigen::Vector2d* mean) const {
+  if (ix < x0_ || iy < y0_ || ix >= x0_ + width_ || iy >= y0_ + height_) return false;
+  const std::size_t i = index(ix, iy);
+  if (hit_count_[i] == 0) return false;
+  *mean = Eigen::Vector2d(ix * resolution_m_, iy * resolution_m_) + (hit_sum_[i] / hit_count_[i]).cast<double>();
+  return true;
+}
+
 bool ProbabilityGrid::observed(int ix, int iy) const {
   if (ix < x0_ || iy < y0_ || ix >= x0_ + width_ || iy >= y0_ + height_) return false;
   return observed_[index(ix, iy)] != 0;
@@ -34,6 +42,8 @@ void ProbabilityGrid::grow_to(int ix, int iy) {
   std::vector<float> lo(static_cast<std::size_t>(nw) * nh, 0.0f);
   std::vector<std::uint8_t> ob(lo.size(), 0);
   std::vector<std::uint32_t> lu(lo.size(), 0);
+  std::vector<Eigen::Vector2f> hs(lo.size(), Eigen::Vector2f::Zero());
+  std::vector<std::uint16_t> hc(lo.size(), 0);
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
       const std::size_t from = static_cast<std::size_t>(y) * width_ + x;
@@ -41,6 +51,8 @@ void ProbabilityGrid::grow_to(int ix, int iy) {
       lo[to] = log_odds_[from];
       ob[to] = observed_[from];
       lu[to] = last_update_[from];
+      hs[to] = hit_sum_[from];
+      hc[to] = hit_count_[from];
     }
   x0_ = nx0;
   y0_ = ny0;
@@ -49,6 +61,8 @@ void ProbabilityGrid::grow_to(int ix, int iy) {
   log_odds_.swap(lo);
   observed_.swap(ob);
   last_update_.swap(lu);
+  hit_sum_.swap(hs);
+  hit_count_.swap(hc);
 }
 
 void ProbabilityGrid::add(int ix, int iy, float delta) {
@@ -77,6 +91,11 @@ void ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Ei
   for (const auto& p : hits) {
     const Eigen::Vector2i c = cell_of(p);
     add(c.x(), c.y(), update_.hit_log_odds);
+    const std::size_t i = index(c.x(), c.y());
+    if (hit_count_[i] < 60000) {  // the mean is settled long before
+      hit_sum_[i] += (p - Eigen::Vector2d(c.x() * resolution_m_, c.y() * resolution_m_)).cast<float>();
+      ++hit_count_[i];
+    }
   }
   // Misses along each ray by a DDA walk (Amanatides & Woo), excluding the end cell.
   auto trace = [&](const Eigen::Vector2d& end) {

@@ -38,6 +38,7 @@ class SubmapField {
     return cells_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)];
   }
   // Bilinear distance (m) at a point and its gradient; max distance outside.
+  // (Kept for diagnostics; refinement uses nearest_surfel.)
   double distance(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const;
   double max_distance_m() const { return max_distance_m_; }
   int x0() const { return x0_; }
@@ -53,6 +54,22 @@ class SubmapField {
   double max_distance_m_ = 0.15;
   std::vector<float> cells_;     // likelihood
   std::vector<float> distance_;  // truncated distance (m); empty when max-pooled
+ public:
+  // The surface element nearest to a cell: the mean hit point of the nearest
+  // occupied cell and the normal of the surface there (zero when too few
+  // neighbours to fit one). Refinement measures point-to-line distances to it,
+  // which is exact below the cell size (a distance field sampled at cell
+  // centres is biased by up to half a cell).
+  struct Surfel {
+    Eigen::Vector2f point = Eigen::Vector2f::Zero();
+    Eigen::Vector2f normal = Eigen::Vector2f::Zero();
+    bool usable = true;
+  };
+  const Surfel* nearest_surfel(const Eigen::Vector2d& p) const;
+
+ private:
+  std::vector<Surfel> surfels_;
+  std::vector<std::int32_t> nearest_;  // per cell: index into surfels_, -1 none
 };
 
 struct SearchWindow {

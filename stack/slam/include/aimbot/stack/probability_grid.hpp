@@ -37,6 +37,9 @@ class ProbabilityGrid {
   // Log-odds of a cell; 0 (p = 0.5, unknown) outside the grid or unobserved.
   float log_odds(int ix, int iy) const;
   bool observed(int ix, int iy) const;
+  // Mean of the hit points that fell in a cell (sub-cell accurate surface
+  // position); false when no hit fell there.
+  bool mean_hit(int ix, int iy, Eigen::Vector2d* mean) const;
   Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const;
   Eigen::Vector2i min_cell() const { return {x0_, y0_}; }
   Eigen::Vector2i size() const { return {width_, height_}; }
@@ -58,6 +61,8 @@ class ProbabilityGrid {
   std::vector<float> log_odds_;
   std::vector<std::uint8_t> observed_;
   std::vector<std::uint32_t> last_update_;  // scan counter: one update per cell per scan
+  std::vector<Eigen::Vector2f> hit_sum_;     // sum of hit points (relative to the cell corner)
+  std::vector<std::uint16_t> hit_count_;
   std::uint32_t scan_counter_ = 0;
 };
 
