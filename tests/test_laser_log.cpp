@@ -1,6 +1,8 @@
 // CARMEN laser logs (plain and gzip) and odometry interpolation: errors naming
 // file and line, and the real benchmark logs when present. Bags: test_rosbag_log.cpp.
 #include <gtest/gtest.h>
+
+#include "test_util.hpp"
 #include <unistd.h>
 
 #include <cmath>
@@ -39,14 +41,7 @@ std::string write_text(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-fs::path data_dir() {
-  const char* env = std::getenv("AIMBOT_DATA_DIR");
-#ifdef AIMBOT_DATA_DIR_DEFAULT
-  return env ? env : AIMBOT_DATA_DIR_DEFAULT;
-#else
-  return env ? env : "../shared/data";
-#endif
-}
+fs::path data_dir() { return aimbot::test::data_dir(); }
 
 // The InputError message of read_carmen_log on `text`, which must be exactly
 // one line starting with "PATH: line N: ".

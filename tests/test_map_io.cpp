@@ -1,5 +1,7 @@
 // map_server / map_saver map files: round trip, pixel conventions, errors.
 #include <gtest/gtest.h>
+
+#include "test_util.hpp"
 #include <unistd.h>
 
 #include <cstdlib>
@@ -176,12 +178,7 @@ TEST(MapIo, BadValuesNameTheirKey) {
 }
 
 TEST(MapIo, ReadsRealWillowGarageMap) {
-  const char* env = std::getenv("AIMBOT_DATA_DIR");
-#ifdef AIMBOT_DATA_DIR_DEFAULT
-  const fs::path data = env ? env : AIMBOT_DATA_DIR_DEFAULT;
-#else
-  const fs::path data = env ? env : "../shared/data";
-#endif
+  const fs::path data = aimbot::test::data_dir();
   const fs::path yaml = data / "maps" / "willow-2010-02-18-0.10.yaml";
   if (!fs::exists(yaml)) GTEST_SKIP() << "real map not found: " << yaml << " (set AIMBOT_DATA_DIR)";
   const OccupancyGrid g = aimbot::io::read_map(yaml.string());

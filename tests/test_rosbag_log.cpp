@@ -1,6 +1,8 @@
 // ROS 1 bags through rosbag_storage: the real Intel bag, and truncated,
 // corrupt or foreign files giving one-line InputErrors instead of crashes.
 #include <gtest/gtest.h>
+
+#include "test_util.hpp"
 #include <unistd.h>
 
 #include <cmath>
@@ -38,12 +40,7 @@ std::string write_bytes(const std::string& name, const std::string& bytes) {
 }
 
 fs::path intel_bag() {
-  const char* env = std::getenv("AIMBOT_DATA_DIR");
-#ifdef AIMBOT_DATA_DIR_DEFAULT
-  const fs::path data = env ? env : AIMBOT_DATA_DIR_DEFAULT;
-#else
-  const fs::path data = env ? env : "../shared/data";
-#endif
+  const fs::path data = aimbot::test::data_dir();
   return data / "slam2d" / "intel.orig.bag";
 }
 

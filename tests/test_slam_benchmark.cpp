@@ -1,6 +1,8 @@
 // Kümmerle et al. 2009 relation error: exact cases, matching, file errors, the
 // `slam-eval` command, and raw odometry on the real Intel and MIT benchmarks.
 #include <gtest/gtest.h>
+
+#include "test_util.hpp"
 #include <unistd.h>
 
 #include <cmath>
@@ -40,14 +42,7 @@ std::string write_text(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-fs::path data_dir() {
-  const char* env = std::getenv("AIMBOT_DATA_DIR");
-#ifdef AIMBOT_DATA_DIR_DEFAULT
-  return env ? env : AIMBOT_DATA_DIR_DEFAULT;
-#else
-  return env ? env : "../shared/data";
-#endif
-}
+fs::path data_dir() { return aimbot::test::data_dir(); }
 
 // a * b in SE(2).
 Pose2 compose(const Pose2& a, const Pose2& b) {

@@ -1,6 +1,8 @@
 // Trajectory metrics against cases with known answers, plus a real TUM pair.
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -272,12 +274,7 @@ TEST(TrajectoryMetrics, EmptyInputGivesNaNNotCrash) {
 // 4x4 matrix via Jacobi rotations); 200 random small perturbations of its
 // rotation and translation all gave a larger RMSE. evo reports about 0.0134 m.
 TEST(TrajectoryMetrics, RealTumFreiburg1XyzAteMatchesIndependentComputation) {
-  const char* env = std::getenv("AIMBOT_DATA_DIR");
-#ifdef AIMBOT_DATA_DIR_DEFAULT
-  const std::filesystem::path data = env ? env : AIMBOT_DATA_DIR_DEFAULT;
-#else
-  const std::filesystem::path data = env ? env : "../shared/data";
-#endif
+  const std::filesystem::path data = aimbot::test::data_dir();
   const auto gt_path = data / "trajectories" / "freiburg1_xyz-groundtruth.txt";
   const auto est_path = data / "trajectories" / "freiburg1_xyz-rgbdslam.txt";
   if (!std::filesystem::exists(gt_path) || !std::filesystem::exists(est_path))

@@ -1,6 +1,7 @@
 // Helpers for tests: temporary folders and tiny SDF worlds written on the fly.
 #pragma once
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -10,6 +11,17 @@
 #include <gtest/gtest.h>
 
 namespace aimbot::test {
+
+// The real public data (../shared/data), through its one setting:
+// AIMBOT_DATA_DIR, else the build's default. Tests skip when files are absent.
+inline std::filesystem::path data_dir() {
+  const char* env = std::getenv("AIMBOT_DATA_DIR");
+#ifdef AIMBOT_DATA_DIR_DEFAULT
+  return env ? env : AIMBOT_DATA_DIR_DEFAULT;
+#else
+  return env ? env : "../shared/data";
+#endif
+}
 
 inline std::string temp_dir(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
