@@ -222,7 +222,9 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     report.set("slam_loop_searches", static_cast<double>(slam->slam().stats().loop_searches));
     report.set("slam_loop_rejected", static_cast<double>(slam->slam().stats().loop_rejected));
     report.set("ekf_magnetometer_rejected", slam->ekf().counters().magnetometer_rejected);
-    slam_layers.push_back({"graph SLAM (aligned)", eval::transform(ate.T_ref_est, est), {30, 60, 220}});
+    slam_layers.push_back({"SLAM: scan matcher + EKF + graph (aligned)", eval::transform(ate.T_ref_est, est), {30, 60, 220}});
+    // The map the robot built, in its own frame, with its own trajectory.
+    eval::render_map_png(slam_map, {{"SLAM trajectory (map frame)", est, {30, 60, 220}}}, opt.out_dir + "/slam_map.png");
   }
   for (const CriterionSpec& c : sc.criteria) report.criteria.push_back({c.metric, c.op, c.threshold, 0.0, false});
   eval::evaluate_criteria(report, sc.path);
@@ -235,7 +237,9 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   layers.insert(layers.end(), slam_layers.begin(), slam_layers.end());
   eval::render_map_png(grid, layers, opt.out_dir + "/trajectories.png");
   eval::write_metrics_json(report, opt.out_dir + "/metrics.json");
-  eval::write_report_html(opt.out_dir + "/report.html", report, {"trajectories.png"}, "AIMBot scenario: " + sc.name);
+  std::vector<std::string> images = {"trajectories.png"};
+  if (slam) images.push_back("slam_map.png");
+  eval::write_report_html(opt.out_dir + "/report.html", report, images, "AIMBot scenario: " + sc.name);
   return report;
 }
 

@@ -59,6 +59,8 @@ std::vector<Eigen::Vector2d> thin(const std::vector<Eigen::Vector2d>& pts, doubl
   return out;
 }
 
+constexpr double kNoReturnRayM = 5.0;
+
 }  // namespace
 
 void scan_points_in_base(const hal::LaserScan& scan, const hal::Pose2& T_base_laser, double max_range_m,
@@ -71,7 +73,10 @@ void scan_points_in_base(const hal::LaserScan& scan, const hal::Pose2& T_base_la
     const double a = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
     const Eigen::Vector2d dir(std::cos(a), std::sin(a));
     if (std::isfinite(r) && r >= scan.range_min_m && r < rmax) points.push_back(apply(T_base_laser, r * dir));
-    else if (std::isinf(r) && r > 0) no_returns.push_back(apply(T_base_laser, rmax * dir));
+    // A beam with no return clears only a short ray (Cartographer's
+    // missing_data_ray_length): spurious no-returns (glass, black surfaces,
+    // dropouts) must not clear free space through walls.
+    else if (std::isinf(r) && r > 0) no_returns.push_back(apply(T_base_laser, std::min(rmax, kNoReturnRayM) * dir));
   }
 }
 

@@ -124,7 +124,7 @@ class GraphSlam {
 };
 
 // The scan's valid beams as points in base (finite, within range limits and
-// max_range_m), and the ends of no-return beams at max_range_m.
+// max_range_m), and the ends of no-return beams 5 m out (or max_range_m).
 void scan_points_in_base(const hal::LaserScan& scan, const hal::Pose2& T_base_laser, double max_range_m,
                          std::vector<Eigen::Vector2d>& points, std::vector<Eigen::Vector2d>& no_returns);
 
