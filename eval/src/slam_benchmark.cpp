@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/pose2.hpp"
 
 namespace aimbot::eval {
 namespace {
@@ -23,20 +24,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadToDeg = 180.0 / kPi;
 constexpr std::array<const char*, 8> kColumns = {"t1", "t2", "x", "y", "z", "roll", "pitch", "yaw"};
-
-double wrap_angle(double a) {
-  a = std::remainder(a, 2.0 * kPi);
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
-
-// b^-1 * a in SE(2): pose a expressed in the frame of pose b.
-hal::Pose2 between(const hal::Pose2& b, const hal::Pose2& a) {
-  const double c = std::cos(b.yaw_rad);
-  const double s = std::sin(b.yaw_rad);
-  const double dx = a.x_m - b.x_m;
-  const double dy = a.y_m - b.y_m;
-  return hal::Pose2{c * dx + s * dy, -s * dx + c * dy, wrap_angle(a.yaw_rad - b.yaw_rad)};
-}
 
 struct TimedPose2 {
   double stamp;
@@ -124,8 +111,8 @@ SlamBenchmarkResult slam_benchmark(const std::vector<hal::StampedPose>& estimate
     const std::optional<hal::Pose2> p1 = find_pose(poses, r.t1_s, max_dt_s);
     const std::optional<hal::Pose2> p2 = find_pose(poses, r.t2_s, max_dt_s);
     if (!p1 || !p2) continue;
-    const hal::Pose2 rel_est = between(*p1, *p2);
-    const hal::Pose2 e = between(r.delta, rel_est);  // rel_ref^-1 * rel_est
+    const hal::Pose2 rel_est = hal::between(*p1, *p2);
+    const hal::Pose2 e = hal::between(r.delta, rel_est);  // rel_ref^-1 * rel_est
     const double t = std::hypot(e.x_m, e.y_m);
     const double a = std::abs(e.yaw_rad) * kRadToDeg;
     trans_m.push_back(t);

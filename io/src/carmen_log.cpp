@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/pose2.hpp"
 #include "aimbot/io/laser_log.hpp"
 #include "aimbot/io/tum.hpp"
 
@@ -21,15 +22,9 @@
 namespace aimbot::io {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Far above any real scanner (SICK: 361, Hokuyo UTM: 1081); a larger count is
 // a corrupt line, and refusing it avoids a huge allocation.
 constexpr long kMaxBeams = 100000;
-
-double wrap_angle(double a) {
-  a = std::remainder(a, 2.0 * kPi);
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
 
 bool ends_with(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -133,7 +128,7 @@ struct LineParser {
     return v;
   }
   hal::Pose2 pose(const std::vector<std::string_view>& f, std::size_t at, const char* name) const {
-    return hal::Pose2{finite(f[at], name), finite(f[at + 1], name), wrap_angle(finite(f[at + 2], name))};
+    return hal::Pose2{finite(f[at], name), finite(f[at + 1], name), hal::wrap_angle(finite(f[at + 2], name))};
   }
 };
 
@@ -243,7 +238,7 @@ std::optional<hal::Pose2> interpolate_odometry(const std::vector<StampedPose2>& 
   hal::Pose2 p;
   p.x_m = lo->pose.x_m + a * (hi->pose.x_m - lo->pose.x_m);
   p.y_m = lo->pose.y_m + a * (hi->pose.y_m - lo->pose.y_m);
-  p.yaw_rad = wrap_angle(lo->pose.yaw_rad + a * wrap_angle(hi->pose.yaw_rad - lo->pose.yaw_rad));
+  p.yaw_rad = hal::wrap_angle(lo->pose.yaw_rad + a * hal::wrap_angle(hi->pose.yaw_rad - lo->pose.yaw_rad));
   return p;
 }
 

@@ -5,12 +5,12 @@
 
 #include <Eigen/Cholesky>
 
+#include "aimbot/hal/pose2.hpp"
+
 namespace aimbot::stack {
 namespace {
 
 constexpr int kX = 0, kY = 1, kYaw = 2, kBias = 3, kClone = 4;  // indices into the augmented state
-
-double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 bool finite(const hal::Pose2& p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad); }
 
@@ -66,7 +66,7 @@ BaseIncrement laser_increment_to_base(const hal::Pose2& delta_laser, const Eigen
 PoseEkf::PoseEkf(const PoseEkfConfig& config) : config_(config) {
   mean_(kX) = config.initial_pose.x_m;
   mean_(kY) = config.initial_pose.y_m;
-  mean_(kYaw) = wrap(config.initial_pose.yaw_rad);
+  mean_(kYaw) = hal::wrap_angle(config.initial_pose.yaw_rad);
   cov_.setIdentity();  // the clone block stays decoupled until the first clone
   cov_(kX, kX) = cov_(kY, kY) = config.initial_position_std_m * config.initial_position_std_m;
   cov_(kYaw, kYaw) = config.initial_yaw_std_rad * config.initial_yaw_std_rad;
@@ -147,7 +147,7 @@ void PoseEkf::predict_increment(const Eigen::Vector3d& u, const Eigen::Matrix3d&
   mean_ = z.head<kAugDim>();
   mean_(kX) = p.x();
   mean_(kY) = p.y();
-  mean_(kYaw) = wrap(yaw + z(kU + 2));
+  mean_(kYaw) = hal::wrap_angle(yaw + z(kU + 2));
   cov_ = G * P * G.transpose();
   // The bias walks with the time the gyro covered (its sample intervals,
   // not stamp differences).
@@ -168,7 +168,7 @@ UpdateResult PoseEkf::update_magnetometer(double yaw_rad, hal::Stamp stamp) {
   Eigen::Matrix<double, 1, kAugDim> H = Eigen::Matrix<double, 1, kAugDim>::Zero();
   H(kYaw) = 1.0;
   const Eigen::Matrix<double, 1, 1> R(config_.mag_yaw_std_rad * config_.mag_yaw_std_rad);
-  const Eigen::Matrix<double, 1, 1> nu(wrap(yaw_rad - config_.mag_yaw_of_odom_rad - mean_(kYaw)));
+  const Eigen::Matrix<double, 1, 1> nu(hal::wrap_angle(yaw_rad - config_.mag_yaw_of_odom_rad - mean_(kYaw)));
   const Eigen::Matrix<double, 1, 1> S = H * cov_ * H.transpose() + R;
   const double d2 = nu(0) * nu(0) / S(0);
   // An interference zone shifts the reading by tens of degrees: far outside
@@ -178,8 +178,8 @@ UpdateResult PoseEkf::update_magnetometer(double yaw_rad, hal::Stamp stamp) {
     return {UpdateStatus::kRejectedGate, d2};
   }
   kalman_update<kAugDim, 1>(mean_, cov_, H, nu, R, S);
-  mean_(kYaw) = wrap(mean_(kYaw));
-  mean_(kClone + 2) = wrap(mean_(kClone + 2));
+  mean_(kYaw) = hal::wrap_angle(mean_(kYaw));
+  mean_(kClone + 2) = hal::wrap_angle(mean_(kClone + 2));
   if (!has_stamp_) stamp_ = stamp;
   has_stamp_ = true;
   ++counters_.magnetometer_applied;
@@ -246,7 +246,7 @@ UpdateResult PoseEkf::update_scan_match(const hal::Pose2& delta_base, const Eige
   H(2, kClone + 2) = -1.0;
   const Eigen::Vector2d h_t = Rt * dp;
   const Eigen::Vector3d nu(delta_base.x_m - h_t.x(), delta_base.y_m - h_t.y(),
-                           wrap(delta_base.yaw_rad - (mean_(kYaw) - cyaw)));
+                           hal::wrap_angle(delta_base.yaw_rad - (mean_(kYaw) - cyaw)));
   const Eigen::Matrix3d S = H * cov_ * H.transpose() + R;
   const double d2 = nu.dot(S.ldlt().solve(nu));
   UpdateResult result{UpdateStatus::kRejectedGate, d2};
@@ -254,7 +254,7 @@ UpdateResult PoseEkf::update_scan_match(const hal::Pose2& delta_base, const Eige
     ++counters_.scan_rejected;
   } else {
     kalman_update<kAugDim, 3>(mean_, cov_, H, nu, R, S);
-    mean_(kYaw) = wrap(mean_(kYaw));
+    mean_(kYaw) = hal::wrap_angle(mean_(kYaw));
     ++counters_.scan_applied;
     result.status = UpdateStatus::kApplied;
   }

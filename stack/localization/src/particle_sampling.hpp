@@ -12,23 +12,15 @@
 
 #include "aimbot/hal/types.hpp"
 #include "aimbot/stack/amcl.hpp"
+#include "aimbot/hal/pose2.hpp"
 #include "aimbot/stack/particle_rng.hpp"
 
 namespace aimbot::stack::amcl_detail {
 
-inline double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
-
-// a * b for planar poses.
-inline hal::Pose2 compose(const hal::Pose2& a, const hal::Pose2& b) {
-  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
-  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m, wrap_angle(a.yaw_rad + b.yaw_rad)};
-}
-// a^-1 * b.
-inline hal::Pose2 between(const hal::Pose2& a, const hal::Pose2& b) {
-  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
-  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-  return {c * dx + s * dy, -s * dx + c * dy, wrap_angle(b.yaw_rad - a.yaw_rad)};
-}
+// Planar pose algebra shared with the rest of the project.
+using hal::between;
+using hal::compose;
+using hal::wrap_angle;
 
 // (x, y, yaw) histogram bins of Fox's KLD-sampling, packed in 64 bits.
 struct Bins {

@@ -7,20 +7,6 @@
 
 namespace aimbot::stack {
 
-double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
-
-hal::Pose2 compose(const hal::Pose2& a, const hal::Pose2& b) {
-  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
-  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m, wrap_angle(a.yaw_rad + b.yaw_rad)};
-}
-
-hal::Pose2 inverse(const hal::Pose2& a) {
-  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
-  return {-c * a.x_m - s * a.y_m, s * a.x_m - c * a.y_m, wrap_angle(-a.yaw_rad)};
-}
-
-hal::Pose2 between(const hal::Pose2& a, const hal::Pose2& b) { return compose(inverse(a), b); }
-
 namespace {
 
 // Residual e = z^-1 * (T_i^-1 T_j) as (x, y, yaw) and its Jacobians with

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "aimbot/hal/pose2.hpp"
 #include "aimbot/hal/types.hpp"
 
 namespace aimbot::stack {
@@ -41,11 +42,11 @@ struct PoseGraphResult {
   double final_chi2 = 0.0;
 };
 
-// Composition helpers (planar rigid transforms).
-hal::Pose2 compose(const hal::Pose2& a, const hal::Pose2& b);  // a * b
-hal::Pose2 inverse(const hal::Pose2& a);
-hal::Pose2 between(const hal::Pose2& a, const hal::Pose2& b);   // a^-1 * b
-double wrap_angle(double a);
+// Planar pose algebra (hal/pose2.hpp), used throughout the stack.
+using hal::between;
+using hal::compose;
+using hal::inverse;
+using hal::wrap_angle;
 
 class PoseGraph {
  public:
