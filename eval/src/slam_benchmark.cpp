@@ -4,19 +4,18 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <string_view>
 #include <tuple>
 #include <utility>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/hal/pose2.hpp"
+#include "aimbot/io/numeric_fields.hpp"
 
 namespace aimbot::eval {
 namespace {
@@ -69,25 +68,8 @@ std::vector<SlamRelation> read_slam_relations(const std::string& path) {
     const std::size_t first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     const std::string where = "line " + std::to_string(line_no);
-    std::array<double, 8> v{};
-    std::size_t n = 0;
-    std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-      if (i >= line.size()) break;
-      const std::size_t start = i;
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
-      if (n < v.size()) {
-        const std::string_view f(line.data() + start, i - start);
-        auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v[n]);
-        if (ec != std::errc() || end != f.data() + f.size())
-          throw input_error(path, where, std::string(kColumns[n]) + " is not a number: '" + std::string(f) + "'");
-        if (!std::isfinite(v[n])) throw input_error(path, where, std::string(kColumns[n]) + " is not finite");
-      }
-      ++n;
-    }
-    if (n != v.size())
-      throw input_error(path, where, "expected 8 fields (t1 t2 x y z roll pitch yaw), got " + std::to_string(n));
+    const std::array<double, 8> v =
+        io::parse_numeric_fields(line, kColumns, path, where, "expected 8 fields (t1 t2 x y z roll pitch yaw)", false);
     relations.push_back(SlamRelation{v[0], v[1], hal::Pose2{v[2], v[3], v[7]}});
   }
   if (in.bad()) throw input_error(path, "line " + std::to_string(line_no + 1), "read error");

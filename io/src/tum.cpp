@@ -3,40 +3,20 @@
 
 #include <array>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <string_view>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/atomic_file.hpp"
+#include "aimbot/io/numeric_fields.hpp"
 
 namespace aimbot::io {
 namespace {
 
 constexpr std::array<const char*, 8> kColumns = {"timestamp", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
-
-bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r'; }
-
-// Splits on runs of separators; returns the number of fields found (may be
-// more than 8, in which case only the first 8 are stored).
-int split_fields(const std::string& line, std::array<std::string_view, 8>& out) {
-  int n = 0;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && is_separator(line[i])) ++i;
-    if (i >= line.size()) break;
-    const std::size_t start = i;
-    while (i < line.size() && !is_separator(line[i])) ++i;
-    if (n < 8) out[n] = std::string_view(line).substr(start, i - start);
-    ++n;
-  }
-  return n;
-}
-
 
 }  // namespace
 
@@ -52,19 +32,8 @@ std::vector<hal::StampedPose> read_tum(const std::string& path) {
     if (first == std::string::npos || line[first] == '#') continue;
     const std::string where = "line " + std::to_string(line_no);
 
-    std::array<std::string_view, 8> fields;
-    const int n = split_fields(line, fields);
-    if (n != 8)
-      throw input_error(path, where, "expected 8 columns (timestamp tx ty tz qx qy qz qw), got " + std::to_string(n));
-    std::array<double, 8> v{};
-    for (int k = 0; k < 8; ++k) {
-      const std::string_view f = fields[k];
-      auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v[k]);
-      if (ec != std::errc() || end != f.data() + f.size())
-        throw input_error(path, where, std::string(kColumns[k]) + " is not a number: '" + std::string(f) + "'");
-      // from_chars accepts "nan"/"inf"; a trajectory with them is corrupt.
-      if (!std::isfinite(v[k])) throw input_error(path, where, std::string(kColumns[k]) + " is not finite");
-    }
+    const std::array<double, 8> v = parse_numeric_fields(
+        line, kColumns, path, where, "expected 8 columns (timestamp tx ty tz qx qy qz qw)", true);
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     const double norm = q.norm();
     if (std::abs(norm - 1.0) > 0.05)

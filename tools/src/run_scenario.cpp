@@ -45,8 +45,8 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   std::vector<hal::StampedPose> truth, odom, camera_truth;
   std::unique_ptr<stack::MappingPipeline> slam;
-  stack::WheelOdometry slam_odometry({robot.wheel_radius_m, robot.track_m, config.drive.encoder_counts_per_rev});
-  stack::WheelOdometry amcl_odometry({robot.wheel_radius_m, robot.track_m, config.drive.encoder_counts_per_rev});
+  // The stack's wheel odometry (shared by the SLAM and localization feeds).
+  stack::WheelOdometry stack_odometry({robot.wheel_radius_m, robot.track_m, config.drive.encoder_counts_per_rev});
   const Eigen::Isometry3d& T_bl = robot.T_base_laser;
   const hal::Pose2 T_base_laser{T_bl.translation().x(), T_bl.translation().y(),
                                 std::atan2(T_bl.linear()(1, 0), T_bl.linear()(0, 0))};
@@ -117,14 +117,15 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     digest.add(simulator.drive_base().ticks());
     auto scan = simulator.laser().take_scan();
     auto imu = simulator.imu().take_sample();
+    // The stack's view: wheel odometry, IMU samples and scans.
+    const hal::Pose2 odom_now =
+        (slam || amcl) && (scan || imu) ? stack_odometry.update(simulator.drive_base().ticks()) : stack_odometry.pose();
     if (slam && (scan || imu)) {
-      // The stack's view: wheel odometry, IMU samples and scans.
-      slam->add_odometry(slam_odometry.update(simulator.drive_base().ticks()), simulator.time());
+      slam->add_odometry(odom_now, simulator.time());
       if (imu) slam->add_imu(*imu);
       if (scan) slam->add_scan(*scan);
     }
     if (amcl && (scan || imu)) {
-      const hal::Pose2 odom_now = amcl_odometry.update(simulator.drive_base().ticks());
       amcl_feed->add_odometry(odom_now, simulator.time());
       if (imu) amcl_feed->add_imu(*imu);
       if (scan) {
