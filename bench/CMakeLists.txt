@@ -18,3 +18,20 @@ set_tests_properties(benchmark.scan_matcher PROPERTIES LABELS benchmark)
 # Graph SLAM on the real benchmark logs (minutes; prints the Kümmerle metric).
 add_test(NAME benchmark.slam2d COMMAND ${CMAKE_SOURCE_DIR}/tools/bench_slam.sh ${CMAKE_BINARY_DIR}/bench_slam_runs)
 set_tests_properties(benchmark.slam2d PROPERTIES LABELS benchmark ENVIRONMENT "AIMBOT_EXE=$<TARGET_FILE:aimbot>;AIMBOT_DATA_DIR=${AIMBOT_DATA_DIR}")
+
+# Pairwise registration: fast vs colour ICP vs PCL GICP, bunny + simulated RGB-D pair.
+add_executable(bench_registration bench_registration.cpp)
+target_link_libraries(bench_registration PRIVATE aimbot_stack_registration aimbot_io aimbot_sim)
+target_compile_definitions(bench_registration PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AIMBOT_DATA_DIR_DEFAULT="${AIMBOT_DATA_DIR}")
+aimbot_warnings(bench_registration)
+add_test(NAME benchmark.registration COMMAND bench_registration)
+set_tests_properties(benchmark.registration PROPERTIES LABELS benchmark ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# Scan planning (issue 4): the original robot's goal-generation timings, tour
+# lengths of every ordering, ours vs the exact optimum, the Willow Garage map.
+add_executable(bench_planning bench_planning.cpp)
+target_link_libraries(bench_planning PRIVATE aimbot_tools aimbot_stack_planning)
+target_compile_definitions(bench_planning PRIVATE AIMBOT_DATA_DIR_DEFAULT="${AIMBOT_DATA_DIR}")
+aimbot_warnings(bench_planning)
+add_test(NAME benchmark.planning COMMAND bench_planning --out ${CMAKE_BINARY_DIR}/bench_planning_out)
+set_tests_properties(benchmark.planning PROPERTIES LABELS benchmark)

@@ -6,10 +6,11 @@ add_library(aimbot_eval
   src/report.cpp
   src/slam_benchmark.cpp
   src/map_metrics.cpp
+  src/model_metrics.cpp
 )
 target_include_directories(aimbot_eval PUBLIC include)
 target_link_libraries(aimbot_eval
-  PUBLIC aimbot_io
+  PUBLIC aimbot_io aimbot_stack_registration
   PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS}
 )
 aimbot_warnings(aimbot_eval)

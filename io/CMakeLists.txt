@@ -5,6 +5,10 @@ add_library(aimbot_io
   src/tum.cpp
   src/carmen_log.cpp
   src/rosbag_log.cpp
+  src/cloud_io.cpp
+  src/cloud_io_pcd.cpp
+  src/cloud_io_ply.cpp
+  src/scan_folder.cpp
 )
 target_include_directories(aimbot_io PUBLIC include)
 target_link_libraries(aimbot_io PUBLIC aimbot_hal PRIVATE yaml-cpp)

@@ -16,3 +16,7 @@ criteria:
   - {metric: camera_frames, op: "==", threshold: 60}
   - {metric: collisions, op: "==", threshold: 0}
   - {metric: path_length_m, op: ">=", threshold: 1.5}
+# The paper's frame-to-frame registration, then multi-view refinement.
+reconstruction:
+  enabled: true
+  target: previous

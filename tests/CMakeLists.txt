@@ -79,3 +79,20 @@ target_link_libraries(test_replay_backend PRIVATE aimbot_hal_replay)
 
 aimbot_test(test_correlative_matcher test_correlative_matcher.cpp)
 target_link_libraries(test_correlative_matcher PRIVATE aimbot_stack_slam)
+
+aimbot_test(test_reconstruction test_reconstruction.cpp)
+target_link_libraries(test_reconstruction PRIVATE aimbot_stack_reconstruction aimbot_eval aimbot_io)
+
+aimbot_test(test_registration test_registration.cpp test_cloud_io.cpp)
+target_link_libraries(test_registration PRIVATE aimbot_stack_registration aimbot_io)
+
+aimbot_test(test_register_cli test_register_cli.cpp)
+target_link_libraries(test_register_cli PRIVATE aimbot_io)
+target_compile_definitions(test_register_cli PRIVATE AIMBOT_EXE="$<TARGET_FILE:aimbot>")
+add_dependencies(test_register_cli aimbot)
+
+# Scan planning (issue 4): goals, tours, scan angles, failures, the plan command.
+aimbot_test(test_planning test_planning.cpp test_plan_cli.cpp)
+target_link_libraries(test_planning PRIVATE aimbot_stack_planning aimbot_io opencv_core opencv_imgproc)
+target_compile_definitions(test_planning PRIVATE AIMBOT_EXE="$<TARGET_FILE:aimbot>")
+add_dependencies(test_planning aimbot)

@@ -8,12 +8,18 @@ add_library(aimbot_tools
   src/slam_eval_command.cpp
   src/slam_command.cpp
   src/compare_pose_command.cpp
+  src/reconstruction_config.cpp
+  src/reconstruct_command.cpp
+  src/scan_session.cpp
+  src/plan_command.cpp
+  src/plan_scenario.cpp
+  src/register_command.cpp
 )
 target_include_directories(aimbot_tools PUBLIC src)
 target_compile_definitions(aimbot_tools PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(aimbot_tools
-  PUBLIC aimbot_sim aimbot_eval aimbot_io aimbot_stack_odometry aimbot_stack_pipeline aimbot_stack_localization aimbot_hal_replay yaml-cpp
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  PUBLIC aimbot_sim aimbot_eval aimbot_io aimbot_stack_odometry aimbot_stack_pipeline aimbot_stack_localization aimbot_stack_reconstruction aimbot_hal_replay aimbot_stack_planning aimbot_stack_registration yaml-cpp
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 aimbot_warnings(aimbot_tools)
 
 add_executable(aimbot src/main.cpp)

@@ -10,6 +10,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
   libopencv-dev libembree-dev libbullet-dev libsdformat-dev liburdfdom-dev libtinyobjloader-dev
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev zlib1g-dev
+  libpcl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

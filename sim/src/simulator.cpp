@@ -158,7 +158,8 @@ void Simulator::run_until(double t_s) {
 
 void Simulator::trigger_camera() {
   update_obstacles_in_scene();
-  frame_ = rgbd_.render(scene_, true_T_world_camera(), time(), rng_camera_, &last_gains_);
+  T_world_camera_last_frame_ = true_T_world_camera();
+  frame_ = rgbd_.render(scene_, T_world_camera_last_frame_, time(), rng_camera_, &last_gains_);
   frame_->T_base_camera = robot_.T_base_camera(pan_rad_, tilt_rad_);
   ++frames_taken_;
 }

@@ -143,6 +143,18 @@ std::vector<std::pair<double, double>> CheckedYaml::points(const std::string& ke
   return out;
 }
 
+std::vector<std::string> CheckedYaml::strings(const std::string& key) const {
+  const YAML::Node n = get(key);
+  std::vector<std::string> out;
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) throw input_error(file_, where(key) + line_of(n), "must be a list of strings");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) throw input_error(file_, where(key) + "[" + std::to_string(i) + "]" + line_of(n[i]), "must be a string");
+    out.push_back(n[i].as<std::string>());
+  }
+  return out;
+}
+
 void CheckedYaml::reject_unknown_keys() const {
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();

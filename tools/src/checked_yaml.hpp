@@ -32,6 +32,7 @@ class CheckedYaml {
   std::string string(const std::string& key) const;  // required
   // A list of [x, y] pairs.
   std::vector<std::pair<double, double>> points(const std::string& key) const;
+  std::vector<std::string> strings(const std::string& key) const;  // a list of scalars
 
   // Throws if any key of this mapping or of a child obtained from it was not read.
   void reject_unknown_keys() const;

@@ -15,6 +15,9 @@
 #include "aimbot/sim/world_generator.hpp"
 #include "commands.hpp"
 #include "compare_pose_command.hpp"
+#include "plan_command.hpp"
+#include "reconstruct_command.hpp"
+#include "register_command.hpp"
 #include "run_scenario.hpp"
 #include "slam_command.hpp"
 #include "slam_eval_command.hpp"
@@ -32,7 +35,10 @@ const char* kUsage =
     "  aimbot world generate --seed N --out FILE.sdf\n"
     "  aimbot slam LOG.bag|LOG.clf --out DIR [--front-end graph|pipeline] [--no-odometry] [--no-loop-closure]\n"
     "  aimbot slam-eval TRAJECTORY.tum RELATIONS\n"
-    "  aimbot compare-pose SCENARIO.yaml\n";
+    "  aimbot compare-pose SCENARIO.yaml\n"
+    "  aimbot plan MAP.yaml --out DIR [--config PLAN.yaml] [--start X Y]\n"
+    "  aimbot reconstruct SCANS_DIR --out DIR [--config RECON.yaml] [--method fast|color_icp|gicp] [--target model|previous] [--no-refine] [--no-colour]\n"
+    "  aimbot register SOURCE.ply|pcd TARGET.ply|pcd --out FILE [--init FILE] [--method fast|color_icp|gicp] [--voxel M] [--max-distance M]\n";
 
 struct Args {
   std::vector<std::string> positional;
@@ -144,6 +150,46 @@ int cmd_slam_eval(int argc, char** argv) {
   return aimbot::tools::slam_eval_command(a.positional[0], a.positional[1]);
 }
 
+int cmd_reconstruct(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--config", 1}, {"--method", 1}, {"--target", 1}, {"--no-refine", 0}, {"--no-colour", 0}});
+  if (a.positional.size() != 1) throw InputError("command line: reconstruct takes one SCANS_DIR");
+  aimbot::tools::ReconstructCommandOptions o;
+  o.scans_dir = a.positional[0];
+  o.out_dir = a.need("--out");
+  if (a.flag("--config")) o.config_path = a.need("--config");
+  if (a.flag("--method")) o.method = a.need("--method");
+  if (a.flag("--target")) o.target = a.need("--target");
+  o.no_refine = a.flag("--no-refine") != nullptr;
+  o.no_colour = a.flag("--no-colour") != nullptr;
+  return aimbot::tools::reconstruct_command(o);
+}
+
+int cmd_plan(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--config", 1}, {"--start", 2}});
+  if (a.positional.size() != 1) throw InputError("command line: plan takes one MAP.yaml");
+  aimbot::tools::PlanCommandOptions o;
+  o.map_path = a.positional[0];
+  o.out_dir = a.need("--out");
+  if (a.flag("--config")) o.config_path = a.need("--config");
+  if (const auto* s = a.flag("--start")) o.start_m = Eigen::Vector2d(Args::parse((*s)[0], "--start"), Args::parse((*s)[1], "--start"));
+  return aimbot::tools::plan_command(o);
+}
+
+// Exit 0 converged, 1 not converged (the initial guess is written), 2 bad input.
+int cmd_register(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--init", 1}, {"--method", 1}, {"--voxel", 1}, {"--max-distance", 1}});
+  if (a.positional.size() != 2) throw InputError("command line: register takes SOURCE and TARGET clouds");
+  aimbot::tools::RegisterCommandOptions o;
+  o.source_path = a.positional[0];
+  o.target_path = a.positional[1];
+  o.out_path = a.need("--out");
+  if (a.flag("--init")) o.init_path = a.need("--init");
+  if (a.flag("--method")) o.method = a.need("--method");
+  o.voxel_m = a.number("--voxel", o.voxel_m);
+  o.max_correspondence_m = a.number("--max-distance", o.max_correspondence_m);
+  return aimbot::tools::register_command(o);
+}
+
 int cmd_world(int argc, char** argv) {
   if (argc < 3) throw InputError("command line: world needs 'export' or 'generate'");
   const std::string sub = argv[2];
@@ -187,6 +233,9 @@ int main(int argc, char** argv) {
     if (cmd == "world") return cmd_world(argc, argv);
     if (cmd == "slam") return cmd_slam(argc, argv);
     if (cmd == "slam-eval") return cmd_slam_eval(argc, argv);
+    if (cmd == "plan") return cmd_plan(argc, argv);
+    if (cmd == "reconstruct") return cmd_reconstruct(argc, argv);
+    if (cmd == "register") return cmd_register(argc, argv);
     if (cmd == "compare-pose") {
       if (argc != 3) throw InputError("command line: compare-pose takes one SCENARIO.yaml");
       return aimbot::tools::compare_pose_command(argv[2]);

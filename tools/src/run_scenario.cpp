@@ -19,6 +19,8 @@
 #include "drive_controller.hpp"
 #include "frame_io.hpp"
 #include "sensor_digest.hpp"
+#include "scan_session.hpp"
+#include "plan_scenario.hpp"
 
 namespace aimbot::tools {
 namespace {
@@ -78,9 +80,17 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   }
   SensorDigest digest;
   FrameWriter frames(opt.out_dir + "/frames", sc.capture.save_frames);
+  std::unique_ptr<ScanSession> scan_session;
+  if (sc.reconstruction.enabled) scan_session = std::make_unique<ScanSession>(sc.reconstruction, simulator.scene(), opt.out_dir, config.seed);
+  std::unique_ptr<StopScanner> stops;
+  if (!sc.scan_stops.empty())
+    stops = std::make_unique<StopScanner>(sc.scan_stops, sc.drive.speed_mps, sc.drive.yaw_rate_dps * M_PI / 180.0,
+                                          sc.drive.reach_radius_m, sc.scan_settle_s);
+  Eigen::Isometry3d T_footprint_base = Eigen::Isometry3d::Identity();
+  T_footprint_base.translation().z() = robot.base_link_height_m;
   std::size_t waypoint = 0;
   int loop = 0;
-  bool done = sc.drive.waypoints_m.empty();
+  bool done = sc.drive.waypoints_m.empty() && !stops;
   double next_capture_m = 0.0;
   int captured = 0;
   // Ground truth and odometry are logged at 10 Hz (every 1/10 s of steps).
@@ -94,7 +104,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   log_poses();
   while (simulator.time() < sc.duration_s) {
     const hal::Pose2 pose = simulator.true_pose();
-    if (!done) {
+    if (!done && !stops) {
       const Eigen::Vector2d goal = sc.drive.waypoints_m[waypoint];
       if ((goal - Eigen::Vector2d(pose.x_m, pose.y_m)).norm() < sc.drive.reach_radius_m) {
         if (++waypoint == sc.drive.waypoints_m.size()) {
@@ -103,7 +113,15 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
         }
       }
     }
-    simulator.drive_base().command(done ? hal::Twist2{} : follow_waypoint(pose, sc.drive.waypoints_m[waypoint], sc.drive.speed_mps, sc.drive.yaw_rate_dps * M_PI / 180.0));
+    if (stops) {
+      const StopScanner::Step s = stops->update(pose, simulator.pan_tilt().state().moving, simulator.time());
+      if (s.ptu_rad) simulator.pan_tilt().command(s.ptu_rad->first, s.ptu_rad->second);
+      if (s.trigger) simulator.trigger_camera();
+      done = stops->done();
+      simulator.drive_base().command(s.command);
+    } else {
+      simulator.drive_base().command(done ? hal::Twist2{} : follow_waypoint(pose, sc.drive.waypoints_m[waypoint], sc.drive.speed_mps, sc.drive.yaw_rate_dps * M_PI / 180.0));
+    }
     if (done && simulator.time() > 0.0) break;
 
     if (sc.capture.every_m > 0.0 && simulator.true_distance_m() >= next_capture_m &&
@@ -119,7 +137,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     auto imu = simulator.imu().take_sample();
     // The stack's view: wheel odometry, IMU samples and scans.
     const hal::Pose2 odom_now =
-        (slam || amcl) && (scan || imu) ? stack_odometry.update(simulator.drive_base().ticks()) : stack_odometry.pose();
+        (slam || amcl || scan_session) && (scan || imu) ? stack_odometry.update(simulator.drive_base().ticks()) : stack_odometry.pose();
     if (slam && (scan || imu)) {
       slam->add_odometry(odom_now, simulator.time());
       if (imu) slam->add_imu(*imu);
@@ -163,6 +181,14 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     if (auto frame = simulator.camera().take_frame()) {
       digest.add(*frame);
       frames.write(*frame);
+      if (scan_session) {
+        // The robot's estimate of where the camera was: its base pose (wheel
+        // odometry or SLAM) through the TF chain at the PTU's reported angles.
+        const hal::Pose2 base = sc.reconstruction.pose_source == "slam" ? slam->slam().current_pose() : stack_odometry.pose();
+        const Eigen::Isometry3d T_est_base = io::pose2_to_stamped(0.0, base).T;
+        scan_session->record(*frame, T_est_base * T_footprint_base * frame->T_base_camera,
+                             simulator.true_T_world_camera_at_last_frame());
+      }
     }
     if (simulator.step_index() % log_every == 0) log_poses();
   }
@@ -200,11 +226,13 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     report.set("amcl_tracking_max_m", loc.tracked ? loc.max_m : std::numeric_limits<double>::quiet_NaN());
   }
   std::vector<eval::TrajectoryLayer> slam_layers;
+  std::optional<hal::OccupancyGrid> robot_map;
   if (slam) {
     slam->finish();
     const auto est = slam->slam().trajectory();
     io::write_tum(opt.out_dir + "/slam_trajectory.tum", est);
     const hal::OccupancyGrid slam_map = slam->slam().map();
+    robot_map = slam_map;
     io::write_map(slam_map, opt.out_dir + "/slam_map.yaml");
     // Scans (25 Hz) and truth (10 Hz) share a stamp every 0.2 s.
     const eval::AteResult ate = eval::ate_se2(eval::associate(truth, est, 1e-6));
@@ -227,6 +255,14 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     // The map the robot built, in its own frame, with its own trajectory.
     eval::render_map_png(slam_map, {{"SLAM trajectory (map frame)", est, {30, 60, 220}}}, opt.out_dir + "/slam_map.png");
   }
+  if (scan_session) {
+    // The estimate's frame (odom, or the SLAM map: the first scan's base
+    // pose) starts at the robot's start pose in the world.
+    scan_session->finish(truth.front().T, grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), report);
+  }
+  if (sc.plan.enabled)  // scan planning on the robot's map, else the true grid (plan_scenario.cpp)
+    run_plan_in_scenario(sc.plan, robot_map ? *robot_map : grid, robot_map ? truth.front().T : Eigen::Isometry3d::Identity(),
+                         robot_map.has_value(), sc.start, grid, simulator.scene(), config.camera, robot, opt.out_dir, report);
   for (const CriterionSpec& c : sc.criteria) report.criteria.push_back({c.metric, c.op, c.threshold, 0.0, false});
   eval::evaluate_criteria(report, sc.path);
 
@@ -240,6 +276,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   eval::write_metrics_json(report, opt.out_dir + "/metrics.json");
   std::vector<std::string> images = {"trajectories.png"};
   if (slam) images.push_back("slam_map.png");
+  if (sc.plan.enabled && fs::exists(opt.out_dir + "/plan.png")) images.push_back("plan.png");
   eval::write_report_html(opt.out_dir + "/report.html", report, images, "AIMBot scenario: " + sc.name);
   return report;
 }

@@ -6,6 +6,7 @@
 #include "aimbot/hal/error.hpp"
 #include "aimbot/hal/robot_interfaces.hpp"
 #include "checked_yaml.hpp"
+#include "reconstruction_config.hpp"
 
 namespace aimbot::tools {
 namespace {
@@ -145,6 +146,35 @@ Scenario load_scenario(const std::string& path) {
     s.localization.kidnap_resume_waypoint = k.integer("resume_waypoint", 0, 0, 100000);
   }
 
+  const CheckedYaml recon = y.child("reconstruction");
+  s.reconstruction.enabled = recon.boolean("enabled", false);
+  s.reconstruction.pose_source = recon.string("pose_source", s.reconstruction.pose_source);
+  if (s.reconstruction.pose_source != "odometry" && s.reconstruction.pose_source != "slam")
+    throw input_error(path, "reconstruction.pose_source", "must be 'odometry' or 'slam'");
+  s.reconstruction.surface_spacing_m = recon.number("surface_spacing_m", s.reconstruction.surface_spacing_m, 0.002, 0.5);
+  read_reconstruction_options(recon, s.reconstruction.options);
+  for (const std::string& m : recon.strings("compare_methods"))
+    s.reconstruction.compare_methods.push_back(stack::parse_registration_method(m, path + ": reconstruction.compare_methods"));
+  s.reconstruction.compare_reregister_every = recon.integer("compare_reregister_every", 0, 0, 1000);
+  if (s.reconstruction.enabled && s.reconstruction.pose_source == "slam" && !s.slam.enabled)
+    throw input_error(path, "reconstruction.pose_source", "'slam' needs slam.enabled: true");
+  if (y.has("scan_stops")) {
+    const CheckedYaml stops = y.child("scan_stops");
+    s.scan_settle_s = stops.number("settle_s", s.scan_settle_s, 0.0, 60.0);
+    for (const CheckedYaml& st : stops.child_list("stops")) {
+      ScanStop stop;
+      stop.position_m = {st.number("x_m", -1e4, 1e4), st.number("y_m", -1e4, 1e4)};
+      if (st.has("yaw_deg")) stop.yaw_rad = st.number("yaw_deg", -360.0, 360.0) * M_PI / 180.0;
+      stop.shots_deg = st.points("shots");
+      if (stop.shots_deg.empty()) throw input_error(path, st.where("shots"), "needs at least one [pan_deg, tilt_deg]");
+      for (const auto& [pan, tilt] : stop.shots_deg)
+        if (std::abs(pan) > 180.0 || std::abs(tilt) > 90.0) throw input_error(path, st.where("shots"), "pan must be within +-180 deg and tilt within +-90 deg");
+      s.scan_stops.push_back(stop);
+    }
+    if (s.scan_stops.empty()) throw input_error(path, "scan_stops.stops", "needs at least one stop");
+    if (!s.drive.waypoints_m.empty()) throw input_error(path, "drive.waypoints", "give waypoints or scan_stops, not both");
+  }
+
   for (const CheckedYaml& o : y.child_list("obstacles")) {
     sim::MovingObstacle m;
     m.shape.radius_m = o.number("radius_m", m.shape.radius_m, 0.01, 5.0);
@@ -161,6 +191,7 @@ Scenario load_scenario(const std::string& path) {
       throw input_error(path, c.where("op"), "unknown operator '" + spec.op + "' (use < <= > >= == !=)");
     s.criteria.push_back(spec);
   }
+  if (y.has("plan")) read_plan_spec(y.child("plan"), s.robot_path, s.plan);
   y.reject_unknown_keys();
   return s;
 }

@@ -10,6 +10,9 @@
 #include "aimbot/hal/types.hpp"
 #include "aimbot/sim/physics.hpp"
 #include "aimbot/sim/simulator.hpp"
+#include "scan_session.hpp"
+#include "scan_stops.hpp"
+#include "plan_scenario.hpp"
 
 namespace aimbot::tools {
 
@@ -67,6 +70,10 @@ struct Scenario {
   CameraCapture capture;
   SlamRun slam;
   LocalizationRun localization;
+  ReconstructionRun reconstruction;
+  std::vector<ScanStop> scan_stops;  // when given, the drive visits these instead of waypoints
+  double scan_settle_s = 0.3;
+  PlanScenarioSpec plan;  // scan planning on the run's map (plan_scenario.hpp)
   std::vector<sim::MovingObstacle> obstacles;
   std::vector<CriterionSpec> criteria;
 };

@@ -68,6 +68,8 @@ class Simulator {
   hal::Pose2 true_pose() const { return base_.pose(); }
   Eigen::Isometry3d true_T_world_base() const;  // base_footprint
   Eigen::Isometry3d true_T_world_camera() const;  // optical frame, now
+  // Optical frame at the moment the last frame was rendered.
+  const Eigen::Isometry3d& true_T_world_camera_at_last_frame() const { return T_world_camera_last_frame_; }
   int collisions() const { return base_.collision_count(); }
   double contact_time_s() const { return base_.contact_time_s(); }
   double true_distance_m() const { return distance_m_; }
@@ -112,6 +114,7 @@ class Simulator {
   std::optional<hal::ImuSample> imu_sample_;
   ColourGains last_gains_;
   std::size_t scans_taken_ = 0, frames_taken_ = 0;
+  Eigen::Isometry3d T_world_camera_last_frame_ = Eigen::Isometry3d::Identity();
   std::unique_ptr<Views> views_;
 };
 

@@ -1,0 +1,42 @@
+// A folder of RGB-D scans as the robot saves them and `aimbot reconstruct`
+// reads them: one binary PCD per scan named pc_<UTC date-time>.pcd, e.g.
+// pc_20261213T152310.250000Z.pcd (ISO 8601 basic format, microseconds),
+// points in the camera's optical frame, VIEWPOINT = the pose estimate
+// T_world_camera at capture. Written atomically (temp file + rename), so a
+// reader never sees half a scan. Names sort in time order.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "aimbot/hal/point_cloud.hpp"
+
+namespace aimbot::io {
+
+struct ScanFile {
+  std::string path;
+  double stamp_unix_s = 0.0;   // from the file name
+  hal::PointCloud cloud;
+  Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
+  bool has_pose = false;       // VIEWPOINT present and not PCL's identity default
+  std::size_t dropped_non_finite = 0;
+};
+
+// "pc_20261213T152310.250000Z.pcd" for 1797175390.25. Throws InputError for
+// stamps before 1970 or not finite.
+std::string scan_file_name(double stamp_unix_s);
+// Inverse of scan_file_name; throws InputError naming the file otherwise.
+double parse_scan_file_name(const std::string& file_name);
+
+// Writes dir/pc_<stamp>.pcd (creating dir); returns its path. An existing
+// file of the same name is never overwritten: a suffix _1, _2 ... is added.
+std::string write_scan(const std::string& dir, double stamp_unix_s, const hal::PointCloud& cloud_camera,
+                       const Eigen::Isometry3d& T_world_camera);
+
+// Every pc_*.pcd in dir, in name (= time) order. Throws InputError naming
+// the folder (missing, no scans) or the file and header key (malformed).
+std::vector<ScanFile> read_scan_folder(const std::string& dir);
+
+}  // namespace aimbot::io

@@ -1,0 +1,143 @@
+// PLY reader (ascii 1.0 and binary_little_endian 1.0). Only the `vertex`
+// element is read; elements before it are skipped (fixed-size ones in binary).
+#include <cstdlib>
+#include <sstream>
+
+#include "aimbot/hal/error.hpp"
+#include "cloud_io_detail.hpp"
+
+namespace aimbot::io::detail {
+namespace {
+
+// PLY type name -> (kind, size); false when unknown.
+bool ply_type(const std::string& t, char& kind, int& size) {
+  struct T { const char* a; const char* b; char k; int s; };
+  static const T table[] = {{"char", "int8", 'I', 1},    {"uchar", "uint8", 'U', 1},   {"short", "int16", 'I', 2},
+                            {"ushort", "uint16", 'U', 2}, {"int", "int32", 'I', 4},     {"uint", "uint32", 'U', 4},
+                            {"float", "float32", 'F', 4}, {"double", "float64", 'F', 8}};
+  for (const auto& e : table)
+    if (t == e.a || t == e.b) { kind = e.k; size = e.s; return true; }
+  return false;
+}
+
+struct Element {
+  std::string name;
+  long count = 0;
+  std::vector<Scalar> scalars;
+  bool has_list = false;
+  std::size_t record_bytes = 0;
+};
+
+}  // namespace
+
+CloudFile read_ply(const std::string& file, const std::string& bytes) {
+  std::size_t pos = 0;
+  int line_no = 0;
+  auto next_line = [&]() {
+    const std::size_t eol = bytes.find('\n', pos);
+    std::string line = bytes.substr(pos, eol == std::string::npos ? std::string::npos : eol - pos);
+    pos = eol == std::string::npos ? bytes.size() : eol + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return line;
+  };
+  if (next_line() != "ply") throw input_error(file, "line 1", "not a PLY file (first line is not 'ply')");
+  std::string format;
+  std::vector<Element> elements;
+  bool ended = false;
+  while (pos < bytes.size() && !ended) {
+    const std::string line = next_line();
+    const std::string where = "line " + std::to_string(line_no);
+    std::istringstream ss(line);
+    std::string key;
+    ss >> key;
+    if (key.empty() || key == "comment" || key == "obj_info") continue;
+    if (key == "format") {
+      std::string version;
+      ss >> format >> version;
+      if (format != "ascii" && format != "binary_little_endian")
+        throw input_error(file, "format (" + where + ")", "unsupported format '" + format + "'");
+    } else if (key == "element") {
+      Element e;
+      std::string count;
+      ss >> e.name >> count;
+      char* end = nullptr;
+      e.count = std::strtol(count.c_str(), &end, 10);
+      if (e.name.empty() || count.empty() || *end != '\0' || e.count < 0)
+        throw input_error(file, "element (" + where + ")", "want 'element NAME COUNT'");
+      elements.push_back(e);
+    } else if (key == "property") {
+      if (elements.empty()) throw input_error(file, "property (" + where + ")", "before any element");
+      Element& e = elements.back();
+      std::string type, name;
+      ss >> type;
+      char kind;
+      int size;
+      if (type == "list") {
+        std::string ct, it;
+        ss >> ct >> it >> name;
+        if (!ply_type(ct, kind, size) || !ply_type(it, kind, size) || name.empty())
+          throw input_error(file, "property (" + where + ")", "bad list property");
+        e.has_list = true;
+        continue;
+      }
+      ss >> name;
+      if (!ply_type(type, kind, size) || name.empty())
+        throw input_error(file, "property (" + where + ")", "unknown type '" + type + "'");
+      e.scalars.push_back({name, kind, size, e.record_bytes});
+      e.record_bytes += static_cast<std::size_t>(size);
+    } else if (key == "end_header") {
+      ended = true;
+    } else {
+      throw input_error(file, where, "unknown header keyword '" + key + "'");
+    }
+  }
+  if (!ended) throw input_error(file, "end_header", "missing");
+  if (format.empty()) throw input_error(file, "format", "missing");
+  std::size_t vi = 0;
+  while (vi < elements.size() && elements[vi].name != "vertex") ++vi;
+  if (vi == elements.size()) throw input_error(file, "element vertex", "missing");
+  const Element& v = elements[vi];
+  if (v.has_list) throw input_error(file, "element vertex", "list properties in vertices are not supported");
+  const Roles roles = find_roles(v.scalars, file, "element vertex");
+  const bool binary = format == "binary_little_endian";
+  // Skip the elements stored before the vertices.
+  for (std::size_t e = 0; e < vi; ++e) {
+    if (binary) {
+      if (elements[e].has_list) throw input_error(file, "element " + elements[e].name, "list element before vertex in binary PLY is not supported");
+      pos += elements[e].record_bytes * static_cast<std::size_t>(elements[e].count);
+    } else {
+      for (long i = 0; i < elements[e].count; ++i) next_line();
+    }
+  }
+  CloudFile out;
+  const std::size_t n = static_cast<std::size_t>(v.count);
+  out.cloud.points.reserve(n);
+  std::vector<double> values(v.scalars.size());
+  if (binary) {
+    if (pos > bytes.size() || (bytes.size() - pos) < n * v.record_bytes)
+      throw input_error(file, "element vertex", "truncated binary data: " + std::to_string(n) + " vertices need " +
+                                                    std::to_string(n * v.record_bytes) + " bytes");
+    const auto* base = reinterpret_cast<const unsigned char*>(bytes.data()) + pos;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t f = 0; f < v.scalars.size(); ++f) values[f] = decode(base + i * v.record_bytes + v.scalars[f].offset_bytes, v.scalars[f]);
+      append_point(roles, values, 0, out);
+    }
+    return out;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (pos >= bytes.size()) throw input_error(file, "element vertex", "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " vertices");
+    const std::string line = next_line();
+    const char* c = line.c_str();
+    for (std::size_t f = 0; f < v.scalars.size(); ++f) {
+      char* end = nullptr;
+      values[f] = std::strtod(c, &end);
+      if (end == c) throw input_error(file, "line " + std::to_string(line_no), "want " + std::to_string(v.scalars.size()) + " numbers");
+      c = end;
+    }
+    append_point(roles, values, 0, out);
+  }
+  return out;
+}
+
+}  // namespace aimbot::io::detail

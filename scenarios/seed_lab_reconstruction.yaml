@@ -1,0 +1,37 @@
+# Issue 5: a reconstruction of seed_lab from scans at four stops, as the
+# robot would take them from a scan plan: at each stop the base faces a
+# corner, the pan-tilt unit pans -90..90 deg in 45 deg steps and tilts
+# -30, 0, +30 deg at each pan (15 shots a stop, 60 scans). Poses come from
+# the SLAM stack (scan matcher + EKF + graph SLAM), the scans are fused by
+# the default registration with multi-view refinement and colour correction,
+# and the model is scored against the world's surfaces the cameras saw.
+name: seed_lab_reconstruction
+description: 60 RGB-D scans at 4 stops, fused and scored against ground truth.
+world: ../worlds/seed_lab.sdf
+seed: 1
+duration_s: 400
+start: {x_m: 1.2, y_m: 1.6, yaw_deg: 0}
+drive:
+  speed_mps: 0.3
+  reach_radius_m: 0.05
+sensors:
+  camera: {rate_hz: 0}
+slam: {enabled: true}
+scan_stops:
+  settle_s: 0.3
+  stops:
+    - {x_m: 2.3, y_m: 1.8, yaw_deg: -135, shots: &fan [[-90, -30], [-90, 0], [-90, 30], [-45, -30], [-45, 0], [-45, 30], [0, -30], [0, 0], [0, 30], [45, -30], [45, 0], [45, 30], [90, -30], [90, 0], [90, 30]]}
+    - {x_m: 5.7, y_m: 1.8, yaw_deg: -45, shots: *fan}
+    - {x_m: 5.7, y_m: 4.2, yaw_deg: 45, shots: *fan}
+    - {x_m: 2.3, y_m: 4.2, yaw_deg: 135, shots: *fan}
+reconstruction:
+  enabled: true
+  pose_source: slam
+criteria:
+  - {metric: collisions, op: "==", threshold: 0}
+  - {metric: drive_completed, op: "==", threshold: 1}
+  - {metric: recon_scans, op: "==", threshold: 60}
+  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.015}
+  - {metric: recon_completeness_2cm, op: ">=", threshold: 0.90}
+  - {metric: recon_seconds_per_scan, op: "<", threshold: 1.0}
+  - {metric: recon_colour_diff_after, op: "<", threshold: 3.0}

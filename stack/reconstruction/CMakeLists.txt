@@ -1,0 +1,28 @@
+# Reconstruction: per-scan filters (PCL, in cloud_filters_pcl.cpp only),
+# sequential registration, multi-view pose-graph refinement, colour gains,
+# voxel merge.
+# PCL found directly, as in stack/registration (Debian's PCLConfig drags in VTK
+# and fails without MPI).
+find_path(AIMBOT_PCL_INCLUDE_DIR pcl/segmentation/extract_clusters.h PATH_SUFFIXES pcl-1.13)
+set(AIMBOT_RECON_PCL_LIBRARIES)
+foreach(lib pcl_surface pcl_segmentation pcl_search pcl_kdtree pcl_common)
+  find_library(AIMBOT_${lib}_LIBRARY ${lib})
+  if(NOT AIMBOT_${lib}_LIBRARY OR NOT AIMBOT_PCL_INCLUDE_DIR)
+    message(FATAL_ERROR "aimbot_stack_reconstruction: PCL 1.13 (${lib}) not found. Install libpcl-dev (tools/setup.sh does).")
+  endif()
+  list(APPEND AIMBOT_RECON_PCL_LIBRARIES ${AIMBOT_${lib}_LIBRARY})
+endforeach()
+add_library(aimbot_stack_reconstruction
+  src/rgbd_cloud.cpp
+  src/pose_graph3d.cpp
+  src/colour_correction.cpp
+  src/cloud_filters_pcl.cpp
+  src/multiview.cpp
+  src/reconstruction.cpp
+)
+target_include_directories(aimbot_stack_reconstruction PUBLIC include)
+target_include_directories(aimbot_stack_reconstruction SYSTEM PRIVATE ${AIMBOT_PCL_INCLUDE_DIR})
+target_link_libraries(aimbot_stack_reconstruction
+  PUBLIC aimbot_hal aimbot_stack_registration Eigen3::Eigen
+  PRIVATE ${AIMBOT_RECON_PCL_LIBRARIES})
+aimbot_warnings(aimbot_stack_reconstruction)

@@ -1,0 +1,116 @@
+// Pairwise rigid registration of coloured point clouds. Three methods:
+//  - ColorIcp: the colour-assisted ICP paper (uniform 1-in-N sampling, kd-tree
+//    nearest neighbours, pair rejection by hue/saturation through a 2^24 RGB
+//    lookup table, SVD closed form of Arun et al. 1987);
+//  - PclGicp: voxel grid + PCL's GICP with the reconstruction robot's adaptive
+//    maximum correspondence distance (start ~5 mm, grow until convergence);
+//  - Fast (default): our own registration (see registration.cpp for the
+//    method and the papers it follows).
+//
+// Frames: the result T_target_source maps source points into the target
+// frame (p_target = T * p_source). The initial guess has the same meaning.
+// Failure: never throws on data. Empty/degenerate inputs or a result that
+// fails its checks come back with converged = false and a reason in
+// `failure`; T_target_source is then the initial guess (the caller falls
+// back to its pose estimate and reports it).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "aimbot/hal/point_cloud.hpp"
+
+namespace aimbot::stack {
+
+using hal::PointCloud;
+
+enum class RegistrationMethod { Fast, ColorIcp, PclGicp };
+
+// Parses "fast" | "color_icp" | "gicp"; throws InputError naming `where` otherwise.
+RegistrationMethod parse_registration_method(const std::string& name, const std::string& where);
+const char* to_string(RegistrationMethod m);
+
+struct RegistrationOptions {
+  RegistrationMethod method = RegistrationMethod::Fast;
+  double voxel_m = 0.02;               // downsampling (0 = none)
+  double max_correspondence_m = 0.10;  // upper bound on pair distance
+  int max_iterations = 50;
+  // Acceptance checks (a result failing one is not converged):
+  double min_inlier_ratio = 0.3;       // share of source points with a partner
+  double max_rmse_m = 0.05;            // RMS distance of the inlier pairs
+
+  // --- added: knobs of the individual methods ---
+  // Distance under which a pair counts as an inlier in the checks above
+  // (0 = automatic: 2 * voxel_m, at least 5 mm, at most max_correspondence_m).
+  double inlier_distance_m = 0.0;
+  // Fast (multi-scale GICP): scales voxel_m * 2^(levels-1) .. voxel_m; the
+  // coarsest level searches pairs up to max_correspondence_m, the finest up to
+  // the inlier distance. fast_levels = 0: automatic, the coarsest voxel near
+  // max_correspondence_m / 2.5 (1 + floor(log2(max_corr / (2.5 voxel_m))),
+  // 1..6). Covariances: voxel Gaussians (moments per cell, no search), but
+  // the target's finest level (and voxel_m = 0) from covariance_neighbours
+  // nearest points.
+  int fast_levels = 0;
+  int covariance_neighbours = 10;
+  // Fast: extra starts at the coarsest level (rotations of +-fast_search_deg
+  // about the source centroid, each axis), tried only when the plain start
+  // fails its checks; the start with the best inlier ratio wins. 0 = off.
+  double fast_search_deg = 30.0;
+  // ColorIcp (the paper): keep 1 source point in sampling_step; reject a pair
+  // when the circular hue difference exceeds hue_threshold_deg or the
+  // saturation difference exceeds saturation_threshold (0..1). Hue is not
+  // compared when both saturations are below min_saturation_for_hue (greys have
+  // no stable hue). use_color = false, or a cloud without colours, gives
+  // geometry-only ICP (reported in `note`). Stops when the pose update is
+  // below 1e-6 m / 1e-6 rad.
+  int sampling_step = 10;
+  bool use_color = true;
+  double hue_threshold_deg = 20.0;
+  double saturation_threshold = 0.2;
+  double min_saturation_for_hue = 0.15;
+  // PclGicp (the reconstruction robot): start at gicp_start_correspondence_m,
+  // multiply by gicp_growth_factor until an attempt converges (PCL stopped
+  // before gicp_max_iterations and the inlier ratio passes min_inlier_ratio),
+  // up to max_correspondence_m; each attempt starts from the initial guess.
+  double gicp_start_correspondence_m = 0.005;
+  double gicp_growth_factor = 1.5;
+  int gicp_max_iterations = 1000;
+};
+
+struct RegistrationResult {
+  Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
+  bool converged = false;
+  int iterations = 0;
+  double inlier_ratio = 0.0;  // 0..1
+  double rmse_m = 0.0;        // final error over inlier pairs
+  double seconds = 0.0;       // wall time of this call
+  std::string failure;        // empty when converged
+  std::string note;           // added: remarks that are not failures (e.g. "no colour: geometry only")
+};
+
+RegistrationResult register_clouds(const PointCloud& source, const PointCloud& target,
+                                   const Eigen::Isometry3d& T_target_source_init,
+                                   const RegistrationOptions& options = {});
+
+// --- added: a target prepared once (downsampled levels, kd-trees,
+// covariances) for registering many sources to one model. Cheap to copy
+// (shared, immutable). The preparation uses options.voxel_m, fast_levels and
+// covariance_neighbours; register_clouds below must get the same three values
+// (checked: LogicError otherwise). Only the Fast method gains speed; the
+// other methods use the stored target cloud as register_clouds(cloud) would.
+class PreparedTarget {
+ public:
+  PreparedTarget(const PointCloud& target, const RegistrationOptions& options = {});
+  const PointCloud& cloud() const;
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
+RegistrationResult register_clouds(const PointCloud& source, const PreparedTarget& target,
+                                   const Eigen::Isometry3d& T_target_source_init,
+                                   const RegistrationOptions& options = {});
+
+}  // namespace aimbot::stack

@@ -1,0 +1,47 @@
+// `aimbot plan MAP.yaml --out DIR [--config PLAN.yaml] [--start X Y]`: scan
+// planning on a map_server map. Writes DIR/plan.json and DIR/plan.png
+// (atomically). Exit 0 when a plan was made (warnings such as unreachable
+// islands are in plan.json and on stdout); a map the planner cannot use
+// (empty, no free cell, no reachable goal) is bad input: plan.json records
+// the failure and the command throws InputError "MAP: planning: what".
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "aimbot/hal/types.hpp"
+#include "aimbot/stack/planning/scan_plan.hpp"
+#include "checked_yaml.hpp"
+
+namespace aimbot::tools {
+
+// Reads planner settings from a mapping (keys: filter, goals, angles,
+// camera, robot, start, coverage_resolution_m); every key is checked.
+// Unknown keys are reported by the caller's reject_unknown_keys().
+void read_plan_config(const CheckedYaml& y, stack::planning::ScanPlanConfig& config);
+
+// Defaults with the camera height, pan limits and body radius of the robot's URDF.
+stack::planning::ScanPlanConfig default_plan_config(const std::string& urdf_path);
+
+// plan.json text: status, message, goals (x_m, y_m, base_yaw_deg, shots with
+// base_yaw_deg, pan_deg, tilt_deg, heading_deg, knw), tour length, every
+// ordering's length, the exact optimum (or null), coverage counts, timings.
+std::string plan_json(const stack::planning::ScanPlan& plan, const std::string& map_path);
+
+// The map with tour paths (blue), goals (red, numbered in tour order) and
+// shot headings (green), as PNG bytes.
+std::string render_plan_png(const hal::OccupancyGrid& grid, const stack::planning::ScanPlan& plan,
+                            const std::optional<Eigen::Vector2d>& start_m);
+
+struct PlanCommandOptions {
+  std::string map_path;
+  std::string out_dir;
+  std::string config_path;  // empty: defaults
+  std::optional<Eigen::Vector2d> start_m;
+};
+
+int plan_command(const PlanCommandOptions& options);
+
+}  // namespace aimbot::tools

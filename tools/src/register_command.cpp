@@ -1,0 +1,77 @@
+// `aimbot register` (see register_command.hpp).
+#include "register_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "aimbot/hal/error.hpp"
+#include "aimbot/io/atomic_file.hpp"
+#include "aimbot/io/cloud_io.hpp"
+#include "aimbot/stack/registration.hpp"
+
+namespace aimbot::tools {
+
+Eigen::Isometry3d read_transform_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw input_error(path, "", "not found or not readable");
+  Eigen::Matrix4d M;
+  int row = 0, line_no = 0;
+  for (std::string line; row < 4 && std::getline(in, line);) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    std::istringstream ss(line);
+    for (int c = 0; c < 4; ++c)
+      if (!(ss >> M(row, c)) || !std::isfinite(M(row, c)))
+        throw input_error(path, "line " + std::to_string(line_no), "want four numbers");
+    std::string extra;
+    if (ss >> extra) throw input_error(path, "line " + std::to_string(line_no), "more than four values");
+    ++row;
+  }
+  if (row < 4) throw input_error(path, "", "want four lines of four numbers, found " + std::to_string(row));
+  if (!M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-9) && (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9)
+    throw input_error(path, "row 4", "last row must be 0 0 0 1");
+  const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-3 || R.determinant() < 0)
+    throw input_error(path, "rows 1-3", "the 3x3 block is not a rotation");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
+  T.translation() = M.topRightCorner<3, 1>();
+  return T;
+}
+
+std::string format_transform(const Eigen::Isometry3d& T) {
+  std::string out;
+  char buf[160];
+  for (int r = 0; r < 4; ++r) {
+    std::snprintf(buf, sizeof buf, "%.12g %.12g %.12g %.12g\n", T(r, 0), T(r, 1), T(r, 2), T(r, 3));
+    out += buf;
+  }
+  return out;
+}
+
+int register_command(const RegisterCommandOptions& o) {
+  if (!(o.voxel_m >= 0 && o.voxel_m <= 1.0)) throw InputError("command line: --voxel must be in [0, 1] m");
+  if (!(o.max_correspondence_m > 0 && o.max_correspondence_m <= 10.0))
+    throw InputError("command line: --max-distance must be in (0, 10] m");
+  stack::RegistrationOptions options;
+  options.method = stack::parse_registration_method(o.method, "command line: --method");
+  options.voxel_m = o.voxel_m;
+  options.max_correspondence_m = o.max_correspondence_m;
+  const Eigen::Isometry3d init = o.init_path.empty() ? Eigen::Isometry3d::Identity() : read_transform_file(o.init_path);
+  const io::CloudFile source = io::read_cloud(o.source_path), target = io::read_cloud(o.target_path);
+  const stack::RegistrationResult r = stack::register_clouds(source.cloud, target.cloud, init, options);
+  io::write_file_atomic(o.out_path, format_transform(r.T_target_source));
+  std::printf("method %s: source %zu points (%zu non-finite dropped), target %zu points (%zu dropped)\n",
+              stack::to_string(options.method), source.cloud.size(), source.dropped_non_finite, target.cloud.size(),
+              target.dropped_non_finite);
+  std::printf("converged %s\niterations %d\ninlier_ratio %.4f\nrmse_m %.6f\nseconds %.4f\n", r.converged ? "yes" : "no",
+              r.iterations, r.inlier_ratio, r.rmse_m, r.seconds);
+  if (!r.note.empty()) std::printf("note %s\n", r.note.c_str());
+  if (!r.converged) std::printf("failure %s (wrote the initial guess to %s)\n", r.failure.c_str(), o.out_path.c_str());
+  else std::printf("wrote %s\n", o.out_path.c_str());
+  return r.converged ? 0 : 1;
+}
+
+}  // namespace aimbot::tools
