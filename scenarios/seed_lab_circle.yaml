@@ -19,3 +19,14 @@ criteria:
   - {metric: collisions, op: "==", threshold: 0}
   - {metric: path_length_m, op: ">", threshold: 18}
   - {metric: camera_frames, op: ">=", threshold: 180}
+  - {metric: recon_fallbacks, op: "==", threshold: 0}
+  - {metric: recon_sequential_drift_pct, op: "<=", threshold: 1.0}
+  - {metric: recon_refined_drift_pct, op: "<=", threshold: 0.3}
+  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.02}
+  - {metric: recon_completeness_2cm, op: ">=", threshold: 0.95}
+  - {metric: recon_colour_diff_after, op: "<", threshold: 5}
+# The paper's frame-to-frame registration, then multi-view refinement.
+reconstruction:
+  enabled: true
+  target: previous
+  cluster_filter: false  # the simulator makes no reflection artefacts; 0.2 s a scan saved

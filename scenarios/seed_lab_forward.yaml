@@ -16,7 +16,14 @@ criteria:
   - {metric: camera_frames, op: "==", threshold: 60}
   - {metric: collisions, op: "==", threshold: 0}
   - {metric: path_length_m, op: ">=", threshold: 1.5}
+  - {metric: recon_fallbacks, op: "==", threshold: 0}
+  - {metric: recon_sequential_drift_pct, op: "<=", threshold: 2.5}
+  - {metric: recon_refined_drift_pct, op: "<=", threshold: 2.0}
+  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.02}
+  - {metric: recon_completeness_2cm, op: ">=", threshold: 0.95}
+  - {metric: recon_colour_diff_after, op: "<", threshold: 3}
 # The paper's frame-to-frame registration, then multi-view refinement.
 reconstruction:
   enabled: true
   target: previous
+  cluster_filter: false  # the simulator makes no reflection artefacts; 0.2 s a scan saved

@@ -16,3 +16,13 @@ criteria:
   - {metric: camera_frames, op: "==", threshold: 76}
   - {metric: collisions, op: "==", threshold: 0}
   - {metric: drive_completed, op: "==", threshold: 1}
+  - {metric: recon_fallbacks, op: "==", threshold: 0}
+  - {metric: recon_sequential_drift_pct, op: "<=", threshold: 7}
+  - {metric: recon_refined_drift_pct, op: "<=", threshold: 5}
+  - {metric: recon_completeness_2cm, op: ">=", threshold: 0.8}
+  - {metric: recon_colour_diff_after, op: "<", threshold: 4}
+# The paper's frame-to-frame registration, then multi-view refinement.
+reconstruction:
+  enabled: true
+  target: previous
+  cluster_filter: false  # the simulator makes no reflection artefacts; 0.2 s a scan saved

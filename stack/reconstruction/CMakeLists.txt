@@ -17,6 +17,7 @@ add_library(aimbot_stack_reconstruction
   src/pose_graph3d.cpp
   src/colour_correction.cpp
   src/cloud_filters_pcl.cpp
+  src/registration_information.cpp
   src/multiview.cpp
   src/reconstruction.cpp
 )

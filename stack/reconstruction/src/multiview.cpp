@@ -70,7 +70,7 @@ bool correction_within(const Eigen::Isometry3d& seed, const Eigen::Isometry3d& r
 }
 
 RefinementOutput refine_poses(const std::vector<hal::PointCloud>& clouds, const std::vector<PreparedTarget>& targets,
-                              const std::vector<Eigen::Isometry3d>& T_world_camera, const std::vector<bool>& sequential_ok,
+                              const std::vector<TargetWithNormals>& normals, const std::vector<Eigen::Isometry3d>& T_world_camera, const std::vector<bool>& sequential_ok,
                               const std::vector<std::optional<Eigen::Isometry3d>>& estimates, bool consecutive_verified,
                               const ReconstructionOptions& o) {
   const int n = static_cast<int>(clouds.size());
@@ -121,8 +121,12 @@ RefinementOutput refine_poses(const std::vector<hal::PointCloud>& clouds, const 
         continue;
       }
       ++out.candidates;
+      const double inlier_m = 2.0 * o.registration.voxel_m;
+      auto measured_information = [&](const Eigen::Isometry3d& Z) {
+        return edge_information(registration_information(clouds[static_cast<std::size_t>(j)], normals[static_cast<std::size_t>(i)], Z, inlier_m), Z);
+      };
       if (consecutive && consecutive_verified && seq_ok) {
-        graph.add_edge({i, j, seed, information(0.003, 0.1 * M_PI / 180.0, 1.0), false});
+        graph.add_edge({i, j, seed, measured_information(seed), false});
         consecutive_registration[static_cast<std::size_t>(j)] = seed;
         out.registered_pairs.emplace_back(i, j);
         ++out.edges;
@@ -134,7 +138,7 @@ RefinementOutput refine_poses(const std::vector<hal::PointCloud>& clouds, const 
         if (consecutive) graph.add_edge(chain);
         continue;
       }
-      graph.add_edge({i, j, r.T_target_source, information(0.003, 0.1 * M_PI / 180.0, std::max(0.05, r.inlier_ratio)), !consecutive});
+      graph.add_edge({i, j, r.T_target_source, measured_information(r.T_target_source), !consecutive});
       if (consecutive) consecutive_registration[static_cast<std::size_t>(j)] = r.T_target_source;
       out.registered_pairs.emplace_back(i, j);
       ++out.edges;

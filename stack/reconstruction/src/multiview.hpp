@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "aimbot/stack/reconstruction.hpp"
+#include "registration_information.hpp"
 
 namespace aimbot::stack::detail {
 
@@ -22,12 +23,13 @@ struct RefinementOutput {
 // model) was accepted. consecutive_verified: step 2 registered scan i
 // against scan i-1 itself (target "previous"), so that pair is not
 // registered again.
-// targets[i]: clouds[i] prepared as a registration target (shared with step 2).
+// targets[i]: clouds[i] prepared as a registration target (shared with step 2);
+// normals[i]: the same with normals, for the edges' information.
 // estimates[i]: the robot's pose estimate of scan i, or nullopt: consecutive
 // estimates add odometry edges, so the graph weighs registration against the
 // robot's own motion estimate instead of trusting either alone.
 RefinementOutput refine_poses(const std::vector<hal::PointCloud>& clouds, const std::vector<PreparedTarget>& targets,
-                              const std::vector<Eigen::Isometry3d>& T_world_camera, const std::vector<bool>& sequential_ok,
+                              const std::vector<TargetWithNormals>& normals, const std::vector<Eigen::Isometry3d>& T_world_camera, const std::vector<bool>& sequential_ok,
                               const std::vector<std::optional<Eigen::Isometry3d>>& estimates, bool consecutive_verified,
                               const ReconstructionOptions& options);
 

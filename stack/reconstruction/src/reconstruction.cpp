@@ -8,6 +8,7 @@
 #include "aimbot/stack/cloud_ops.hpp"
 #include "aimbot/stack/kdtree.hpp"
 #include "multiview.hpp"
+#include "registration_information.hpp"
 
 namespace aimbot::stack {
 namespace {
@@ -105,9 +106,14 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
   // Each scan prepared once as a target in its own frame (kd-trees,
   // covariances), for the previous-scan registration and the pairs of step 3.
   std::vector<PreparedTarget> targets;
+  std::vector<detail::TargetWithNormals> normals;
   targets.reserve(n);
+  normals.reserve(n);
   if (o.register_scans)
-    for (std::size_t i = 0; i < n; ++i) targets.emplace_back(coarse[i], o.registration);
+    for (std::size_t i = 0; i < n; ++i) {
+      targets.emplace_back(coarse[i], o.registration);
+      normals.push_back(detail::prepare_normals(coarse[i]));
+    }
   for (std::size_t i = 0; i < n; ++i) {
     ScanReport& rep = result.scans[i];
     if (i == 0) {
@@ -129,7 +135,17 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
       } else {
         if (o.target == "previous") {
           // In the previous scan's frame, against its prepared target.
-          rep.registration = register_clouds(coarse[i], targets[i - 1], T[i - 1].inverse() * seed, o.registration);
+          const Eigen::Isometry3d prior = T[i - 1].inverse() * seed;
+          rep.registration = register_clouds(coarse[i], targets[i - 1], prior, o.registration);
+          if (rep.registration.converged && scans[i].has_pose && scans[i - 1].has_pose) {
+            // Where the views cannot tell (a wall slid along), the robot's
+            // own increment stands.
+            const detail::Mat6 H = detail::registration_information(coarse[i], normals[i - 1], rep.registration.T_target_source,
+                                                                    2.0 * o.registration.voxel_m);
+            int degenerate = 0;
+            rep.registration.T_target_source = detail::combine_with_prior(rep.registration.T_target_source, H, prior, 0.05, &degenerate);
+            if (degenerate) rep.note = std::to_string(degenerate) + " degenerate direction(s) kept from the pose estimate";
+          }
           rep.registration.T_target_source = T[i - 1] * rep.registration.T_target_source;
         } else {
           rep.registration = register_clouds(coarse[i], model, seed, o.registration);
@@ -172,7 +188,7 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
     std::vector<std::optional<Eigen::Isometry3d>> estimates(n);
     for (std::size_t i = 0; i < n; ++i)
       if (scans[i].has_pose) estimates[i] = scans[i].T_world_camera_estimate;
-    const detail::RefinementOutput r = detail::refine_poses(coarse, targets, T, accepted, estimates, o.target == "previous", o);
+    const detail::RefinementOutput r = detail::refine_poses(coarse, targets, normals, T, accepted, estimates, o.target == "previous", o);
     T = r.T_world_camera;
     pairs = r.registered_pairs;
     result.pair_candidates = r.candidates;
