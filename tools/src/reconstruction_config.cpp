@@ -30,6 +30,11 @@ void read_reconstruction_options(const CheckedYaml& y, stack::ReconstructionOpti
   o.max_correction_m = y.number("max_correction_m", o.max_correction_m, 0.0, 10.0);
   o.max_correction_deg = y.number("max_correction_deg", o.max_correction_deg, 0.0, 180.0);
   o.refine = y.boolean("refine", o.refine);
+  o.pose_prior = y.string("pose_prior", o.pose_prior);
+  if (o.pose_prior != "relative" && o.pose_prior != "absolute")
+    throw input_error(y.file(), y.where("pose_prior"), "must be 'relative' or 'absolute', not '" + o.pose_prior + "'");
+  o.prior_sigma_m = y.number("prior_sigma_m", o.prior_sigma_m, 1e-4, 10.0);
+  o.prior_sigma_deg = y.number("prior_sigma_deg", o.prior_sigma_deg, 1e-3, 90.0);
   o.min_overlap = y.number("min_overlap", o.min_overlap, 0.0, 1.0);
   o.overlap_voxel_m = y.number("overlap_voxel_m", o.overlap_voxel_m, 0.005, 1.0);
   o.max_pair_gap = y.integer("max_pair_gap", o.max_pair_gap, 0, 1000000);

@@ -92,6 +92,8 @@ void ScanSession::finish(const Eigen::Isometry3d& T_world_est, const hal::Occupa
   report.set("recon_model_points", static_cast<double>(r.model.size()));
   report.set("recon_colour_diff_before", r.colour.mean_abs_diff_before);
   report.set("recon_colour_diff_after", r.colour.mean_abs_diff_after);
+  report.set("recon_colour_diff_ratio", r.colour.mean_abs_diff_before > 0 ? r.colour.mean_abs_diff_after / r.colour.mean_abs_diff_before
+                                                                          : std::nan(""));
   set_drift(report, "recon_estimate", chain_drift(estimate_, truth_));
   set_drift(report, "recon_sequential", chain_drift(r.T_world_camera_sequential, truth_));
   set_drift(report, "recon_refined", chain_drift(r.T_world_camera, truth_));

@@ -145,9 +145,16 @@ RefinementOutput refine_poses(const std::vector<hal::PointCloud>& clouds, const 
       out.loop_edges += !consecutive;
     }
   }
-  add_odometry_edges(estimates, consecutive_registration, graph);
+  if (o.pose_prior == "absolute") {
+    const int anchor = graph.add_node(Eigen::Isometry3d::Identity(), true);  // the map frame
+    for (int i = 0; i < n; ++i)
+      if (const auto& e = estimates[static_cast<std::size_t>(i)])
+        graph.add_edge({anchor, i, *e, information(o.prior_sigma_m, o.prior_sigma_deg * M_PI / 180.0, 1.0), false});
+  } else {
+    add_odometry_edges(estimates, consecutive_registration, graph);
+  }
   out.graph = graph.optimize();
-  out.T_world_camera = graph.poses();
+  out.T_world_camera.assign(graph.poses().begin(), graph.poses().begin() + n);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "aimbot/stack/pose_graph3d.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/SparseCholesky>
@@ -34,7 +35,7 @@ double huber_cost(double e2, double delta) {
 
 int PoseGraph3d::add_node(const Eigen::Isometry3d& T_world_node, bool fixed) {
   poses_.push_back(T_world_node);
-  fixed_.push_back(fixed || poses_.size() == 1);
+  fixed_.push_back(fixed);
   return static_cast<int>(poses_.size()) - 1;
 }
 
@@ -73,6 +74,7 @@ PoseGraph3dResult PoseGraph3d::optimize(const PoseGraph3dOptions& options) {
     return result;
   }
   // Free nodes get consecutive 6-blocks in the system.
+  if (std::none_of(fixed_.begin(), fixed_.end(), [](bool f) { return f; })) fixed_[0] = true;
   std::vector<int> block(static_cast<std::size_t>(n), -1);
   int free_nodes = 0;
   for (int i = 0; i < n; ++i)

@@ -44,6 +44,28 @@ void append(hal::PointCloud& to, const hal::PointCloud& from) {
   }
 }
 
+// The points of `cloud` inside the bounding box of `near`, grown by margin_m.
+hal::PointCloud crop_to(const hal::PointCloud& cloud, const hal::PointCloud& near, double margin_m) {
+  if (near.empty()) return {};
+  Eigen::Vector3f lo = near.points.front(), hi = lo;
+  for (const auto& p : near.points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Eigen::Vector3f m = Eigen::Vector3f::Constant(static_cast<float>(margin_m));
+  lo -= m;
+  hi += m;
+  hal::PointCloud out;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const auto& p = cloud.points[i];
+    if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
+    out.points.push_back(p);
+    if (cloud.has_colors()) out.colors.push_back(cloud.colors[i]);
+    if (cloud.has_normals()) out.normals.push_back(cloud.normals[i]);
+  }
+  return out;
+}
+
 // Euclidean clusters found on a coarse copy (clustering 10^4 instead of
 // 10^5 points; a detached fragment stays detached at that scale). Dropped
 // clusters are few and small, so only fine points near a dropped coarse
@@ -122,7 +144,9 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
       if (!scans[0].has_pose) rep.note = "no pose estimate: the model frame is this scan's";
     } else {
       Eigen::Isometry3d seed = T[i - 1];
-      if (scans[i].has_pose && scans[i - 1].has_pose)
+      if (o.pose_prior == "absolute" && scans[i].has_pose)
+        seed = scans[i].T_world_camera_estimate;
+      else if (scans[i].has_pose && scans[i - 1].has_pose)
         seed = T[i - 1] * scans[i - 1].T_world_camera_estimate.inverse() * scans[i].T_world_camera_estimate;
       else
         rep.note = "no pose estimate: seeded by the previous scan's pose";
@@ -148,7 +172,11 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
           }
           rep.registration.T_target_source = T[i - 1] * rep.registration.T_target_source;
         } else {
-          rep.registration = register_clouds(coarse[i], model, seed, o.registration);
+          // Only the part of the model the seeded scan can reach: preparing
+          // the whole model (kd-trees, covariances) for every scan would make
+          // a 60-scan run quadratic.
+          rep.registration = register_clouds(coarse[i], crop_to(model, transformed(coarse[i], seed), o.registration.max_correspondence_m + 0.1),
+                                             seed, o.registration);
         }
         const bool within = detail::correction_within(seed, rep.registration.T_target_source, o.max_correction_m, o.max_correction_deg);
         if (rep.registration.converged && within) {

@@ -7,7 +7,7 @@
 // Frames: node i is T_world_i. An edge (i, j) measures Z_ij = T_i^-1 * T_j
 // (node j in node i's frame) with a 6x6 information over the residual
 // [translation (m); rotation vector (rad)] of Z_ij^-1 * T_i^-1 * T_j.
-// Node 0 and nodes marked fixed anchor the gauge.
+// Nodes marked fixed anchor the gauge; when none is, node 0 does.
 // Failure: never throws on data; a singular system ends with converged = false
 // and the best poses so far kept.
 #pragma once

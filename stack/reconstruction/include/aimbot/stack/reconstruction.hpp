@@ -63,6 +63,14 @@ struct ReconstructionOptions {
   MlsOptions mls_options;
   double max_correction_m = 0.30;    // a registration moving its seed more is rejected
   double max_correction_deg = 15.0;
+  // How the pose estimates enter: "relative" (wheel odometry: only their
+  // increments are trusted; each scan is seeded from the previous one) or
+  // "absolute" (a SLAM pose in a consistent map: each scan is seeded by its
+  // own estimate, and the pose graph keeps every scan near it within
+  // prior_sigma_m / prior_sigma_deg, so no error of the first scan spreads).
+  std::string pose_prior = "relative";
+  double prior_sigma_m = 0.02;
+  double prior_sigma_deg = 1.0;
   bool refine = true;
   double min_overlap = 0.25;         // share of a scan's coarse points near the other scan
   double overlap_voxel_m = 0.05;
