@@ -82,4 +82,30 @@ TEST(Cli, WorldExportAndGenerate) {
   for (const char* f : {"map.yaml", "map.pgm", "surface.ply"}) EXPECT_TRUE(std::filesystem::exists(dir + "/gt/" + f)) << f;
 }
 
+TEST(Cli, ReconstructFusesSensedScansAndRejectsBadInput) {
+  const std::string dir = aimbot::test::temp_dir("reconstruct");
+  expect_one_line_error(run("reconstruct " + dir + "/none --out " + dir + "/o", dir), {"none", "not a folder"});
+  std::filesystem::create_directories(dir + "/empty");
+  expect_one_line_error(run("reconstruct " + dir + "/empty --out " + dir + "/o", dir), {"empty", "no pc_*.pcd"});
+  // Two scans sensed in a room, renamed as the robot names them.
+  aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
+  std::filesystem::create_directories(dir + "/scans");
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = dir + "/s" + std::to_string(k);
+    ASSERT_EQ(run("sense " + dir + "/room.sdf --pose " + std::to_string(3.0 + 0.1 * k) + " 3 " + std::to_string(30 + 5 * k) + " --out " + out, dir).status, 0);
+    std::filesystem::copy_file(out + "/cloud.pcd", dir + "/scans/pc_20260101T00000" + std::to_string(k) + ".000000Z.pcd");
+  }
+  expect_one_line_error(run("reconstruct " + dir + "/scans --out " + dir + "/o --method magic", dir), {"--method", "magic"});
+  aimbot::test::write_file(dir + "/bad.yaml", "refine: true\ncolour_corection: true\n");
+  expect_one_line_error(run("reconstruct " + dir + "/scans --out " + dir + "/o --config " + dir + "/bad.yaml", dir), {"bad.yaml", "colour_corection", "unknown key"});
+  const Result ok = run("reconstruct " + dir + "/scans --out " + dir + "/o", dir);
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  for (const char* f : {"model.ply", "poses.tum", "poses_sequential.tum", "reconstruction.json"})
+    EXPECT_GT(std::filesystem::file_size(dir + "/o/" + f), 50u) << f;
+  // A malformed scan among good ones: named, exit 2, nothing half-written.
+  aimbot::test::write_file(dir + "/scans/pc_20260101T000009.000000Z.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\n");
+  expect_one_line_error(run("reconstruct " + dir + "/scans --out " + dir + "/o2", dir), {"pc_20260101T000009.000000Z.pcd"});
+  EXPECT_FALSE(std::filesystem::exists(dir + "/o2/model.ply"));
+}
+
 }  // namespace
