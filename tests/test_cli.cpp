@@ -6,34 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_util.hpp"
 #include "test_util.hpp"
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string err;
-};
-
-Result run(const std::string& args, const std::string& dir) {
-  const std::string err_file = dir + "/stderr.txt";
-  const std::string cmd = std::string(AIMBOT_EXE) + " " + args + " > " + dir + "/stdout.txt 2> " + err_file;
-  const int rc = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  FILE* f = std::fopen(err_file.c_str(), "r");
-  char buf[4096];
-  while (f && std::fgets(buf, sizeof buf, f)) r.err += buf;
-  if (f) std::fclose(f);
-  return r;
-}
-
-void expect_one_line_error(const Result& r, std::initializer_list<std::string> needles) {
-  EXPECT_EQ(r.status, 2) << r.err;
-  ASSERT_FALSE(r.err.empty());
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
-  for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << "'" << n << "' not in: " << r.err;
-}
+using Result = aimbot::test::CliRun;
+using aimbot::test::expect_one_line_error;
+Result run(const std::string& args, const std::string& dir) { return aimbot::test::run_cli(args, dir); }
 
 TEST(Cli, BadInputExitsTwoWithOneLine) {
   const std::string dir = aimbot::test::temp_dir("cli");

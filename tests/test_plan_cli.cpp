@@ -11,6 +11,7 @@
 
 #include "aimbot/io/map_io.hpp"
 #include "planning_test_maps.hpp"
+#include "cli_util.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -18,27 +19,9 @@ namespace {
 using aimbot::hal::OccupancyGrid;
 using aimbot::test::rooms_map;
 
-struct CliRun {
-  int status = -1;
-  std::string err;
-};
-
-CliRun run(const std::string& args, const std::string& dir) {
-  const std::string cmd = std::string(AIMBOT_EXE) + " " + args + " > " + dir + "/stdout.txt 2> " + dir + "/stderr.txt";
-  const int rc = std::system(cmd.c_str());
-  CliRun r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  std::ifstream f(dir + "/stderr.txt");
-  r.err.assign(std::istreambuf_iterator<char>(f), {});
-  return r;
-}
-
-void expect_one_line_error(const CliRun& r, std::initializer_list<std::string> needles) {
-  EXPECT_EQ(r.status, 2) << r.err;
-  ASSERT_FALSE(r.err.empty());
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
-  for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << "'" << n << "' not in: " << r.err;
-}
+using aimbot::test::CliRun;
+using aimbot::test::expect_one_line_error;
+CliRun run(const std::string& args, const std::string& dir) { return aimbot::test::run_cli(args, dir); }
 
 TEST(PlanCli, WritesThePlanAndRejectsBadInput) {
   const std::string dir = aimbot::test::temp_dir("plan_cli");

@@ -9,34 +9,15 @@
 #include <gtest/gtest.h>
 
 #include "aimbot/io/cloud_io.hpp"
+#include "cli_util.hpp"
 #include "test_util.hpp"
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun run(const std::string& args, const std::string& dir) {
-  const std::string cmd = std::string(AIMBOT_EXE) + " register " + args + " > " + dir + "/stdout.txt 2> " + dir + "/stderr.txt";
-  const int rc = std::system(cmd.c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(dir + "/stdout.txt"), slurp(dir + "/stderr.txt")};
-}
-
-void expect_bad_input(const CliRun& r, std::initializer_list<std::string> needles) {
-  EXPECT_EQ(r.status, 2) << r.err;
-  ASSERT_FALSE(r.err.empty());
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-  for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << "'" << n << "' not in: " << r.err;
-}
+using aimbot::test::CliRun;
+using aimbot::test::slurp;
+CliRun run(const std::string& args, const std::string& dir) { return aimbot::test::run_cli("register " + args, dir); }
+void expect_bad_input(const CliRun& r, std::initializer_list<std::string> needles) { aimbot::test::expect_one_line_error(r, needles); }
 
 // A box room corner with a step, 1 cm spacing.
 aimbot::hal::PointCloud scene() {

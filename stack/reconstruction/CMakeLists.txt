@@ -1,17 +1,7 @@
 # Reconstruction: per-scan filters (PCL, in cloud_filters_pcl.cpp only),
 # sequential registration, multi-view pose-graph refinement, colour gains,
 # voxel merge.
-# PCL found directly, as in stack/registration (Debian's PCLConfig drags in VTK
-# and fails without MPI).
-find_path(AIMBOT_PCL_INCLUDE_DIR pcl/segmentation/extract_clusters.h PATH_SUFFIXES pcl-1.13)
-set(AIMBOT_RECON_PCL_LIBRARIES)
-foreach(lib pcl_surface pcl_segmentation pcl_search pcl_kdtree pcl_common)
-  find_library(AIMBOT_${lib}_LIBRARY ${lib})
-  if(NOT AIMBOT_${lib}_LIBRARY OR NOT AIMBOT_PCL_INCLUDE_DIR)
-    message(FATAL_ERROR "aimbot_stack_reconstruction: PCL 1.13 (${lib}) not found. Install libpcl-dev (tools/setup.sh does).")
-  endif()
-  list(APPEND AIMBOT_RECON_PCL_LIBRARIES ${AIMBOT_${lib}_LIBRARY})
-endforeach()
+aimbot_pcl_libraries(AIMBOT_RECON_PCL_LIBRARIES pcl_surface pcl_segmentation pcl_search pcl_kdtree pcl_common)
 add_library(aimbot_stack_reconstruction
   src/rgbd_cloud.cpp
   src/pose_graph3d.cpp

@@ -1,19 +1,8 @@
 # Pairwise registration of coloured point clouds (issue 5): our multi-scale
 # GICP (default), the colour-ICP paper's method and PCL's GICP as the
 # reconstruction robot used it. PCL stays in src/pcl_gicp.cpp (PRIVATE, SYSTEM).
-#
-# PCL is found directly, not through PCLConfig.cmake: Debian's PCLConfig
-# always loads VTK, whose config fails without MPI (VTK::mpi -> MPI::MPI_C)
-# and would drag dozens of VTK libraries into the link. GICP needs only these.
-find_path(AIMBOT_PCL_INCLUDE_DIR pcl/registration/gicp.h PATH_SUFFIXES pcl-1.13)
-set(AIMBOT_PCL_LIBRARIES)
-foreach(lib pcl_registration pcl_filters pcl_search pcl_kdtree pcl_common)
-  find_library(AIMBOT_${lib}_LIBRARY ${lib})
-  if(NOT AIMBOT_${lib}_LIBRARY OR NOT AIMBOT_PCL_INCLUDE_DIR)
-    message(FATAL_ERROR "aimbot_stack_registration: PCL 1.13 (${lib}) not found. Install libpcl-dev (tools/setup.sh does).")
-  endif()
-  list(APPEND AIMBOT_PCL_LIBRARIES ${AIMBOT_${lib}_LIBRARY})
-endforeach()
+
+aimbot_pcl_libraries(AIMBOT_PCL_LIBRARIES pcl_registration pcl_filters pcl_search pcl_kdtree pcl_common)
 add_library(aimbot_stack_registration
   src/registration.cpp
   src/kdtree.cpp
