@@ -51,7 +51,7 @@ struct RegistrationOptions {
   // the target's finest level (and voxel_m = 0) from covariance_neighbours
   // nearest points.
   int fast_levels = 0;
-  int covariance_neighbours = 10;
+  int covariance_neighbours = 8;
   // Fast: extra starts at the coarsest level (rotations of +-fast_search_deg
   // about the source centroid, each axis), tried only when the plain start
   // fails its checks; the start with the best inlier ratio wins. 0 = off.
