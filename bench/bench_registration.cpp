@@ -19,6 +19,7 @@
 #include <time.h>
 
 #include "aimbot/io/cloud_io.hpp"
+#include "aimbot/io/stanford_conf.hpp"
 #include "aimbot/stack/registration.hpp"
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/sim/simulator.hpp"
@@ -53,22 +54,6 @@ Errors errors(const Eigen::Isometry3d& est, const Eigen::Isometry3d& gt) {
   return {Eigen::AngleAxisd(d.linear()).angle() * 180.0 / M_PI, (est.translation() - gt.translation()).norm() * 1000.0};
 }
 
-// p_common = R(q)^T p_scan + t (see the data README).
-std::map<std::string, Eigen::Isometry3d> read_conf(const std::string& path) {
-  std::map<std::string, Eigen::Isometry3d> poses;
-  std::ifstream in(path);
-  std::string kind, file;
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream ss(line);
-    double tx, ty, tz, qx, qy, qz, qw;
-    if (!(ss >> kind >> file >> tx >> ty >> tz >> qx >> qy >> qz >> qw) || kind != "bmesh") continue;
-    Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
-    M.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix().transpose();
-    M.translation() = Eigen::Vector3d(tx, ty, tz);
-    poses[file] = M;
-  }
-  return poses;
-}
 
 struct Summary {
   std::vector<double> rot, trans, ms;
@@ -130,7 +115,7 @@ void bench_bunny(const fs::path& dir) {
   }
   const auto target = aimbot::io::read_cloud((reg / "bun000.ply").string()).cloud;
   const auto source = aimbot::io::read_cloud((reg / "bun045.ply").string()).cloud;
-  const auto conf = read_conf((reg / "bun.conf").string());
+  const auto conf = aimbot::io::read_stanford_conf((reg / "bun.conf").string());
   const Eigen::Isometry3d gt = conf.at("bun000.ply").inverse() * conf.at("bun045.ply");
   std::printf("bunny bun045 (%zu points) -> bun000 (%zu points), true rotation %.2f deg; no colour: color_icp runs "
               "geometry only\n", source.size(), target.size(), Eigen::AngleAxisd(gt.linear()).angle() * 180 / M_PI);

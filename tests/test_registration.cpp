@@ -13,6 +13,7 @@
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/cloud_io.hpp"
+#include "aimbot/io/stanford_conf.hpp"
 #include "aimbot/stack/cloud_ops.hpp"
 #include "aimbot/stack/color_gate.hpp"
 #include "aimbot/stack/registration.hpp"
@@ -269,22 +270,6 @@ TEST(CloudOps, VoxelGridAndNormals) {
   for (const auto& v : n.normals) EXPECT_GT(v.z(), 0.999f);  // the plane z = 0.5, facing the viewpoint
 }
 
-// bun.conf: p_common = R(q)^T p_scan + t (the data README's convention).
-std::map<std::string, Eigen::Isometry3d> read_conf(const std::string& path) {
-  std::map<std::string, Eigen::Isometry3d> poses;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream ss(line);
-    std::string kind, file;
-    double tx, ty, tz, qx, qy, qz, qw;
-    if (!(ss >> kind >> file >> tx >> ty >> tz >> qx >> qy >> qz >> qw) || kind != "bmesh") continue;
-    Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
-    M.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix().transpose();
-    M.translation() = Eigen::Vector3d(tx, ty, tz);
-    poses[file] = M;
-  }
-  return poses;
-}
 
 TEST(Registration, BunnyFromIdentityAndPerturbedStarts) {
   const auto reg = aimbot::test::data_dir() / "registration";
@@ -292,7 +277,7 @@ TEST(Registration, BunnyFromIdentityAndPerturbedStarts) {
     GTEST_SKIP() << "no bunny data in " << reg << " (set AIMBOT_DATA_DIR)";
   const auto target = aimbot::io::read_cloud((reg / "bun000.ply").string()).cloud;
   const auto source = aimbot::io::read_cloud((reg / "bun045.ply").string()).cloud;
-  const auto conf = read_conf((reg / "bun.conf").string());
+  const auto conf = aimbot::io::read_stanford_conf((reg / "bun.conf").string());
   const Eigen::Isometry3d gt = conf.at("bun000.ply").inverse() * conf.at("bun045.ply");
   ASSERT_NEAR(Eigen::AngleAxisd(gt.linear()).angle() * 180 / M_PI, 34.28, 0.05);
   st::RegistrationOptions o;

@@ -1,0 +1,34 @@
+// The Stanford 3D Scanning Repository's .conf files (bun.conf): lines
+// `bmesh FILE tx ty tz qx qy qz qw` giving each scan's pose. Convention
+// (checked numerically, see ../shared/data/README.md): p_common =
+// R(q)^T p_scan + t, i.e. the conjugate of the listed quaternion. Other lines
+// (camera, comments) are skipped; a missing file gives an empty map.
+#pragma once
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include <Eigen/Geometry>
+
+namespace aimbot::io {
+
+// File name -> T_common_scan.
+inline std::map<std::string, Eigen::Isometry3d> read_stanford_conf(const std::string& path) {
+  std::map<std::string, Eigen::Isometry3d> poses;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ss(line);
+    std::string kind, file;
+    double tx, ty, tz, qx, qy, qz, qw;
+    if (!(ss >> kind >> file >> tx >> ty >> tz >> qx >> qy >> qz >> qw) || kind != "bmesh") continue;
+    Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
+    M.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix().transpose();
+    M.translation() = Eigen::Vector3d(tx, ty, tz);
+    poses[file] = M;
+  }
+  return poses;
+}
+
+}  // namespace aimbot::io
