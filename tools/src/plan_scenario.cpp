@@ -155,4 +155,33 @@ void run_plan_in_scenario(const PlanScenarioSpec& spec, const hal::OccupancyGrid
   report.set("plan_coverage_all", walls ? static_cast<double>(covered) / walls : 0.0);
 }
 
+std::vector<ScanStop> stops_from_plan(const stack::planning::ScanPlan& plan, bool from_start) {
+  std::vector<ScanStop> stops;
+  for (std::size_t g = 0; g < plan.goals.size(); ++g) {
+    // The leg that arrives at goal g: tour_paths[g] from the start, else [g - 1].
+    const std::size_t leg = from_start ? g : g - 1;
+    if ((from_start || g > 0) && leg < plan.tour_paths.size()) {
+      const auto& path = plan.tour_paths[leg];
+      double since_m = 0.0;
+      for (std::size_t k = 1; k + 1 < path.size(); ++k) {
+        since_m += (path[k] - path[k - 1]).norm();
+        if (since_m < 0.5) continue;
+        since_m = 0.0;
+        ScanStop via;
+        via.position_m = path[k];
+        via.reach_m = 0.25;
+        stops.push_back(via);
+      }
+    }
+    for (const auto& shot : plan.goals[g].shots) {
+      ScanStop s;
+      s.position_m = plan.goals[g].position_m;
+      s.yaw_rad = shot.base_yaw_rad;
+      s.shots_deg = {{shot.pan_rad * 180.0 / M_PI, shot.tilt_rad * 180.0 / M_PI}};
+      stops.push_back(s);
+    }
+  }
+  return stops;
+}
+
 }  // namespace aimbot::tools

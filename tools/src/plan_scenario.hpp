@@ -33,6 +33,7 @@
 #include "aimbot/sim/scene.hpp"
 #include "aimbot/sim/sensors.hpp"
 #include "aimbot/stack/planning/scan_plan.hpp"
+#include "scan_stops.hpp"
 
 namespace aimbot::tools {
 
@@ -47,6 +48,11 @@ struct PlanScenarioSpec {
 // Reads the `plan:` block (keys: enabled, surface_spacing_m, config: the
 // planner keys of `aimbot plan --config`). Throws InputError.
 void read_plan_spec(const CheckedYaml& y, const std::string& robot_path, PlanScenarioSpec& spec);
+
+// The plan as scan stops for the scenario's StopScanner: one stop per shot
+// (the base turns to the shot's yaw, the PTU to its pan and tilt), with the
+// tour's grid paths between goals as pass-through waypoints every ~0.5 m.
+std::vector<ScanStop> stops_from_plan(const stack::planning::ScanPlan& plan, bool from_start);
 
 // Plans on `map` (map frame; T_world_map puts it in the world), writes
 // plan.json + plan.png into out_dir and sets metrics plan_status (0 ok),

@@ -83,8 +83,18 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::unique_ptr<ScanSession> scan_session;
   if (sc.reconstruction.enabled) scan_session = std::make_unique<ScanSession>(sc.reconstruction, simulator.scene(), opt.out_dir, config.seed);
   std::unique_ptr<StopScanner> stops;
-  if (!sc.scan_stops.empty())
-    stops = std::make_unique<StopScanner>(sc.scan_stops, sc.drive.speed_mps, sc.drive.yaw_rate_dps * M_PI / 180.0,
+  std::vector<ScanStop> stop_list = sc.scan_stops;
+  if (sc.scan_stops_from_plan) {
+    // The robot's scan plan on its saved map (the world's grid), from its start.
+    stack::planning::ScanPlanConfig plan_config = sc.plan.config;
+    plan_config.start_m = Eigen::Vector2d(sc.start.x_m, sc.start.y_m);
+    const stack::planning::ScanPlan plan = stack::planning::plan_scan(grid, plan_config);
+    if (plan.status != stack::planning::PlanStatus::kOk)
+      throw InputError(sc.path + ": scan_stops.from_plan: " + stack::planning::to_string(plan.status) + ": " + plan.message);
+    stop_list = stops_from_plan(plan, true);
+  }
+  if (!stop_list.empty())
+    stops = std::make_unique<StopScanner>(stop_list, sc.drive.speed_mps, sc.drive.yaw_rate_dps * M_PI / 180.0,
                                           sc.drive.reach_radius_m, sc.scan_settle_s);
   Eigen::Isometry3d T_footprint_base = Eigen::Isometry3d::Identity();
   T_footprint_base.translation().z() = robot.base_link_height_m;

@@ -20,7 +20,8 @@ namespace aimbot::tools {
 struct ScanStop {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
   std::optional<double> yaw_rad;
-  std::vector<std::pair<double, double>> shots_deg;  // (pan, tilt)
+  std::vector<std::pair<double, double>> shots_deg;  // (pan, tilt); none: a waypoint passed through
+  double reach_m = 0.0;                               // 0: the scanner's reach radius
 };
 
 class StopScanner {
@@ -43,8 +44,8 @@ class StopScanner {
     const ScanStop& stop = stops_[stop_];
     switch (phase_) {
       case Phase::Drive:
-        if ((stop.position_m - Eigen::Vector2d(pose.x_m, pose.y_m)).norm() < reach_) {
-          phase_ = stop.yaw_rad ? Phase::Turn : Phase::Aim;
+        if ((stop.position_m - Eigen::Vector2d(pose.x_m, pose.y_m)).norm() < (stop.reach_m > 0 ? stop.reach_m : reach_)) {
+          phase_ = stop.yaw_rad && !stop.shots_deg.empty() ? Phase::Turn : Phase::Aim;
         } else {
           s.command = follow_waypoint(pose, stop.position_m, speed_, yaw_rate_);
         }

@@ -161,6 +161,7 @@ Scenario load_scenario(const std::string& path) {
   if (y.has("scan_stops")) {
     const CheckedYaml stops = y.child("scan_stops");
     s.scan_settle_s = stops.number("settle_s", s.scan_settle_s, 0.0, 60.0);
+    s.scan_stops_from_plan = stops.boolean("from_plan", false);
     for (const CheckedYaml& st : stops.child_list("stops")) {
       ScanStop stop;
       stop.position_m = {st.number("x_m", -1e4, 1e4), st.number("y_m", -1e4, 1e4)};
@@ -171,7 +172,8 @@ Scenario load_scenario(const std::string& path) {
         if (std::abs(pan) > 180.0 || std::abs(tilt) > 90.0) throw input_error(path, st.where("shots"), "pan must be within +-180 deg and tilt within +-90 deg");
       s.scan_stops.push_back(stop);
     }
-    if (s.scan_stops.empty()) throw input_error(path, "scan_stops.stops", "needs at least one stop");
+    if (s.scan_stops.empty() && !s.scan_stops_from_plan) throw input_error(path, "scan_stops.stops", "needs at least one stop");
+    if (!s.scan_stops.empty() && s.scan_stops_from_plan) throw input_error(path, "scan_stops.stops", "give stops or from_plan, not both");
     if (!s.drive.waypoints_m.empty()) throw input_error(path, "drive.waypoints", "give waypoints or scan_stops, not both");
   }
 

@@ -72,6 +72,7 @@ struct Scenario {
   LocalizationRun localization;
   ReconstructionRun reconstruction;
   std::vector<ScanStop> scan_stops;  // when given, the drive visits these instead of waypoints
+  bool scan_stops_from_plan = false; // the stops come from a scan plan on the world's grid (the saved map)
   double scan_settle_s = 0.3;
   PlanScenarioSpec plan;  // scan planning on the run's map (plan_scenario.hpp)
   std::vector<sim::MovingObstacle> obstacles;
