@@ -45,6 +45,25 @@ TEST(Cli, SlamCommandsRejectBadLogsAndRelations) {
   expect_one_line_error(run("slam " + dir + "/bad.clf --out " + dir + "/o --front-end magic", dir), {"--front-end"});
 }
 
+TEST(Cli, ScanStopsAndReconstructionKeysAreChecked) {
+  const std::string dir = aimbot::test::temp_dir("scan_keys");
+  aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
+  const std::string head = "world: room.sdf\nstart: {x_m: 2, y_m: 2}\n";
+  auto check = [&](const std::string& name, const std::string& body, std::initializer_list<std::string> needles) {
+    aimbot::test::write_file(dir + "/" + name, head + body);
+    expect_one_line_error(run("run " + dir + "/" + name + " --out " + dir + "/o", dir), needles);
+  };
+  check("no_stops.yaml", "scan_stops: {stops: []}\n", {"no_stops.yaml", "scan_stops.stops", "at least one stop"});
+  check("both.yaml", "scan_stops: {from_plan: true, stops: [{x_m: 1, y_m: 1, shots: [[0, 0]]}]}\n", {"both.yaml", "not both"});
+  check("no_shots.yaml", "scan_stops: {stops: [{x_m: 1, y_m: 1}]}\n", {"no_shots.yaml", "shots"});
+  check("pan.yaml", "scan_stops: {stops: [{x_m: 1, y_m: 1, shots: [[200, 0]]}]}\n", {"pan.yaml", "pan"});
+  check("gps.yaml", "reconstruction: {enabled: true, pose_source: gps}\n", {"gps.yaml", "reconstruction.pose_source"});
+  check("slam.yaml", "reconstruction: {enabled: true, pose_source: slam}\n", {"slam.yaml", "slam.enabled"});
+  check("target.yaml", "reconstruction: {target: everything}\n", {"target.yaml", "reconstruction.target"});
+  check("method.yaml", "reconstruction: {method: icp}\n", {"method.yaml", "reconstruction.method", "icp"});
+  check("typo.yaml", "reconstruction: {refine: true, colour_corection: false}\n", {"typo.yaml", "reconstruction.colour_corection", "unknown key"});
+}
+
 TEST(Cli, SenseWritesEveryReading) {
   const std::string dir = aimbot::test::temp_dir("sense");
   aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
