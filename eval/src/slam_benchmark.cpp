@@ -58,21 +58,12 @@ nlohmann::ordered_json number_or_null(double v) {
 }  // namespace
 
 std::vector<SlamRelation> read_slam_relations(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw input_error(path, "", std::string("cannot open: ") + std::strerror(errno));
   std::vector<SlamRelation> relations;
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    const std::string where = "line " + std::to_string(line_no);
+  io::for_each_data_line(path, [&](const std::string& line, const std::string& where) {
     const std::array<double, 8> v =
         io::parse_numeric_fields(line, kColumns, path, where, "expected 8 fields (t1 t2 x y z roll pitch yaw)", false);
     relations.push_back(SlamRelation{v[0], v[1], hal::Pose2{v[2], v[3], v[7]}});
-  }
-  if (in.bad()) throw input_error(path, "line " + std::to_string(line_no + 1), "read error");
+  });
   return relations;
 }
 

@@ -21,17 +21,8 @@ constexpr std::array<const char*, 8> kColumns = {"timestamp", "tx", "ty", "tz", 
 }  // namespace
 
 std::vector<hal::StampedPose> read_tum(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw input_error(path, "", std::string("cannot open: ") + std::strerror(errno));
   std::vector<hal::StampedPose> poses;
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    const std::string where = "line " + std::to_string(line_no);
-
+  for_each_data_line(path, [&](const std::string& line, const std::string& where) {
     const std::array<double, 8> v = parse_numeric_fields(
         line, kColumns, path, where, "expected 8 columns (timestamp tx ty tz qx qy qz qw)", true);
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
@@ -46,8 +37,7 @@ std::vector<hal::StampedPose> read_tum(const std::string& path) {
     p.T.linear() = q.toRotationMatrix();
     p.T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
     poses.push_back(p);
-  }
-  if (in.bad()) throw input_error(path, "line " + std::to_string(line_no + 1), "read error");
+  });
   return poses;
 }
 

@@ -6,9 +6,11 @@
 #include <fstream>
 
 #include "aimbot/hal/robot_description.hpp"
+#include "aimbot/io/cloud_io.hpp"
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/sim/groundtruth.hpp"
 #include "aimbot/sim/simulator.hpp"
+#include "aimbot/stack/rgbd_cloud.hpp"
 #include "frame_io.hpp"
 #include "scenario.hpp"
 
@@ -36,7 +38,8 @@ void sense(const SenseOptions& o) {
   if (frame) {
     write_depth_png(*frame, o.out_dir + "/depth.png");
     write_colour_png(*frame, o.out_dir + "/colour.png");
-    write_frame_pcd(*frame, s.true_T_world_camera(), o.out_dir + "/cloud.pcd");
+    // Raw depth (no smoothing): the reading as the sensor gave it.
+    io::write_pcd(o.out_dir + "/cloud.pcd", stack::rgbd_to_cloud(*frame, 1, stack::DepthSmoothing{0}), s.true_T_world_camera());
   }
   if (imu) {
     std::ofstream f(o.out_dir + "/imu.txt");

@@ -71,35 +71,6 @@ void write_scan_png(const hal::LaserScan& s, const std::string& path) {
   write_png_atomic(img, path);
 }
 
-void write_frame_pcd(const hal::RgbdFrame& f, const Eigen::Isometry3d& T_world_camera, const std::string& path) {
-  struct Point { float x, y, z; std::uint32_t rgb; };
-  std::vector<Point> pts;
-  const auto& k = f.intrinsics;
-  for (int v = 0; v < k.height_px; ++v)
-    for (int u = 0; u < k.width_px; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * k.width_px + u;
-      const float z = f.depth_m[i];
-      if (!(z > 0.0f)) continue;
-      const std::uint32_t rgb = (std::uint32_t{f.rgb[3 * i]} << 16) | (std::uint32_t{f.rgb[3 * i + 1]} << 8) | f.rgb[3 * i + 2];
-      pts.push_back({static_cast<float>((u - k.cx_px) / k.fx_px * z), static_cast<float>((v - k.cy_px) / k.fy_px * z), z, rgb});
-    }
-  const Eigen::Quaterniond q(T_world_camera.linear());
-  const Eigen::Vector3d t = T_world_camera.translation();
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw input_error(path, "", "cannot write file");
-    out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\n"
-        << "WIDTH " << pts.size() << "\nHEIGHT 1\n";
-    char vp[256];
-    std::snprintf(vp, sizeof vp, "VIEWPOINT %.9g %.9g %.9g %.12g %.12g %.12g %.12g\n", t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z());
-    out << vp << "POINTS " << pts.size() << "\nDATA binary\n";
-    out.write(reinterpret_cast<const char*>(pts.data()), static_cast<std::streamsize>(pts.size() * sizeof(Point)));
-    if (!out) throw input_error(path, "", "write failed");
-  }
-  fs::rename(tmp, path);
-}
-
 void FrameWriter::write(const hal::RgbdFrame& f) {
   if (!enabled_) return;
   fs::create_directories(dir_);

@@ -1,13 +1,11 @@
 // Writing sensor readings for people and later tools: depth as 16-bit PNG in
 // millimetres (0 = invalid, as the TUM RGB-D and ROS conventions), colour as
-// PNG, the scan as CSV and a PNG plot, the coloured point cloud as binary PCD
-// whose VIEWPOINT holds the camera pose. Every file is written to a temp name
-// and renamed.
+// PNG, the scan as CSV and a PNG plot (clouds: io/cloud_io.hpp with
+// stack/rgbd_cloud.hpp). Every file is written to a temp name and renamed.
 #pragma once
 
 #include <string>
 
-#include <Eigen/Geometry>
 
 #include "aimbot/hal/types.hpp"
 
@@ -17,8 +15,6 @@ void write_depth_png(const hal::RgbdFrame& f, const std::string& path);
 void write_colour_png(const hal::RgbdFrame& f, const std::string& path);
 void write_scan_csv(const hal::LaserScan& s, const std::string& path);
 void write_scan_png(const hal::LaserScan& s, const std::string& path);
-// Points in the optical frame; VIEWPOINT = T_world_camera (the pose estimate).
-void write_frame_pcd(const hal::RgbdFrame& f, const Eigen::Isometry3d& T_world_camera, const std::string& path);
 
 // Saves frames as NNNNNN_depth.png / NNNNNN_colour.png when enabled.
 class FrameWriter {

@@ -4,6 +4,9 @@
 #pragma once
 
 #include <array>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -12,6 +15,24 @@
 #include "aimbot/hal/error.hpp"
 
 namespace aimbot::io {
+
+// Calls f(line, where) for every line of a text table that is neither blank
+// nor a '#' comment; `where` is "line N". Throws InputError "FILE: cannot
+// open" or "FILE: line N: read error".
+template <class F>
+void for_each_data_line(const std::string& path, F&& f) {
+  std::ifstream in(path);
+  if (!in) throw input_error(path, "", std::string("cannot open: ") + std::strerror(errno));
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    f(line, "line " + std::to_string(line_no));
+  }
+  if (in.bad()) throw input_error(path, "line " + std::to_string(line_no + 1), "read error");
+}
 
 // `columns` name the fields for messages; `expected` describes the layout
 // ("expected 8 columns (timestamp tx ...)"), completed by ", got N".
