@@ -3,7 +3,9 @@
 // robot), on the Stanford bunny (bun045 -> bun000, ground truth bun.conf) and
 // on a simulated RGB-D pair (seed_lab, ground truth = the true camera poses).
 // Prints one row per registration and a summary with the speed ratio.
-// Usage: bench_registration [all|bunny|rgbd [fast|color_icp|gicp]] (default all, every method). Data dir: AIMBOT_DATA_DIR.
+// Usage: bench_registration [all|bunny|rgbd [fast|fast_geom|color_icp|gicp|gicp_wide]] (default all, every method).
+// Data dir: AIMBOT_DATA_DIR. AIMBOT_BENCH_COLOUR_WEIGHT / AIMBOT_BENCH_COLOUR_FLOOR override fast's colour_weight /
+// colour_gradient_floor (for tuning).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -87,12 +89,16 @@ void header() {
 // distance (5 mm, x1.5 until converged); `gicp_wide` is PCL GICP started at the
 // bound (one attempt): PCL's best case, for the speed ratio at equal accuracy.
 // color_icp gets 200 iterations: the paper iterates to convergence.
+// fast_geom is the Fast method with its colour term off (geometric GICP);
+// on the bunny (no colour) it is the same as fast.
 struct Config {
   const char* label;
   RegistrationMethod method;
   bool wide = false;
+  bool geometric = false;
 };
 const Config kConfigs[] = {{"fast", RegistrationMethod::Fast},
+                           {"fast_geom", RegistrationMethod::Fast, false, true},
                            {"color_icp", RegistrationMethod::ColorIcp},
                            {"gicp", RegistrationMethod::PclGicp},
                            {"gicp_wide", RegistrationMethod::PclGicp, true}};
@@ -104,6 +110,11 @@ RegistrationOptions options_for(const Config& c, double voxel_m, double max_corr
   o.max_correspondence_m = max_corr_m;
   if (c.method == RegistrationMethod::ColorIcp) o.max_iterations = 200;
   if (c.wide) o.gicp_start_correspondence_m = max_corr_m;
+  if (c.geometric) o.colour_weight = 0.0;
+  else if (const char* w = std::getenv("AIMBOT_BENCH_COLOUR_WEIGHT"); w && c.method == RegistrationMethod::Fast)
+    o.colour_weight = std::atof(w);
+  if (const char* f = std::getenv("AIMBOT_BENCH_COLOUR_FLOOR"); f && c.method == RegistrationMethod::Fast)
+    o.colour_gradient_floor = std::atof(f);
   return o;
 }
 
@@ -131,7 +142,7 @@ void bench_bunny(const fs::path& dir) {
   header();
   for (const double voxel : {0.002, 0.005}) {
     for (const auto& c : kConfigs) {
-      if (!g_only.empty() && g_only != c.label) continue;
+      if ((!g_only.empty() && g_only != c.label) || c.geometric) continue;  // no colour: fast_geom = fast
       for (const auto& [name, init] : starts) {
         RegistrationOptions o = options_for(c, voxel, 0.05);  // a third of the bunny
         o.max_rmse_m = 0.005;
@@ -215,7 +226,7 @@ int main(int argc, char** argv) {
     std::printf("%s  %8.3f %8.3f %9.3f %9.3f %8.1f %3d/%zu\n", k.c_str(), *std::max_element(s.rot.begin(), s.rot.end()),
                 median(s.rot), *std::max_element(s.trans.begin(), s.trans.end()), median(s.trans), median(s.ms), s.failed, s.rot.size());
   for (const auto& [k, s] : g_summary) {
-    if (k.find("fast") == std::string::npos) continue;
+    if (k.find("fast     ") == std::string::npos) continue;
     for (const char* other : {"gicp     ", "gicp_wide"}) {
       std::string g = k;
       g.replace(g.find("fast     "), 9, other);

@@ -7,6 +7,7 @@ add_library(aimbot_stack_registration
   src/registration.cpp
   src/kdtree.cpp
   src/cloud_ops.cpp
+  src/colour_gradient.cpp
   src/gicp.cpp
   src/fast.cpp
   src/color_gate.cpp

@@ -38,7 +38,7 @@ const char* kUsage =
     "  aimbot compare-pose SCENARIO.yaml\n"
     "  aimbot plan MAP.yaml --out DIR [--config PLAN.yaml] [--start X Y]\n"
     "  aimbot reconstruct SCANS_DIR --out DIR [--config RECON.yaml] [--method fast|color_icp|gicp] [--target model|previous] [--no-refine] [--no-colour]\n"
-    "  aimbot register SOURCE.ply|pcd TARGET.ply|pcd --out FILE [--init FILE] [--method fast|color_icp|gicp] [--voxel M] [--max-distance M]\n";
+    "  aimbot register SOURCE.ply|pcd TARGET.ply|pcd --out FILE [--init FILE] [--method fast|color_icp|gicp] [--voxel M] [--max-distance M] [--colour-weight W]\n";
 
 struct Args {
   std::vector<std::string> positional;
@@ -177,7 +177,7 @@ int cmd_plan(int argc, char** argv) {
 
 // Exit 0 converged, 1 not converged (the initial guess is written), 2 bad input.
 int cmd_register(int argc, char** argv) {
-  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--init", 1}, {"--method", 1}, {"--voxel", 1}, {"--max-distance", 1}});
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--init", 1}, {"--method", 1}, {"--voxel", 1}, {"--max-distance", 1}, {"--colour-weight", 1}});
   if (a.positional.size() != 2) throw InputError("command line: register takes SOURCE and TARGET clouds");
   aimbot::tools::RegisterCommandOptions o;
   o.source_path = a.positional[0];
@@ -187,6 +187,7 @@ int cmd_register(int argc, char** argv) {
   if (a.flag("--method")) o.method = a.need("--method");
   o.voxel_m = a.number("--voxel", o.voxel_m);
   o.max_correspondence_m = a.number("--max-distance", o.max_correspondence_m);
+  o.colour_weight = a.number("--colour-weight", o.colour_weight);
   return aimbot::tools::register_command(o);
 }
 

@@ -13,6 +13,8 @@ void read_reconstruction_options(const CheckedYaml& y, stack::ReconstructionOpti
   o.reregister_every = y.integer("reregister_every", o.reregister_every, 0, 1000);
   o.registration.voxel_m = y.number("registration_voxel_m", o.registration.voxel_m, 0.001, 0.5);
   o.registration.max_correspondence_m = y.number("max_correspondence_m", o.registration.max_correspondence_m, 0.001, 2.0);
+  o.registration.colour_weight = y.number("colour_weight", o.registration.colour_weight, 0.0, 0.999);
+  o.registration.colour_gradient_floor = y.number("colour_gradient_floor", o.registration.colour_gradient_floor, 0.01, 1e4);
   o.registration.max_iterations = y.integer("max_iterations", o.registration.max_iterations, 1, 10000);
   o.registration.min_inlier_ratio = y.number("min_inlier_ratio", o.registration.min_inlier_ratio, 0.0, 1.0);
   o.registration.max_rmse_m = y.number("max_rmse_m", o.registration.max_rmse_m, 0.0001, 1.0);

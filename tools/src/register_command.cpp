@@ -55,10 +55,12 @@ int register_command(const RegisterCommandOptions& o) {
   if (!(o.voxel_m >= 0 && o.voxel_m <= 1.0)) throw InputError("command line: --voxel must be in [0, 1] m");
   if (!(o.max_correspondence_m > 0 && o.max_correspondence_m <= 10.0))
     throw InputError("command line: --max-distance must be in (0, 10] m");
+  if (!(o.colour_weight >= 0 && o.colour_weight < 1)) throw InputError("command line: --colour-weight must be in [0, 1)");
   stack::RegistrationOptions options;
   options.method = stack::parse_registration_method(o.method, "command line: --method");
   options.voxel_m = o.voxel_m;
   options.max_correspondence_m = o.max_correspondence_m;
+  options.colour_weight = o.colour_weight;
   const Eigen::Isometry3d init = o.init_path.empty() ? Eigen::Isometry3d::Identity() : read_transform_file(o.init_path);
   const io::CloudFile source = io::read_cloud(o.source_path), target = io::read_cloud(o.target_path);
   const stack::RegistrationResult r = stack::register_clouds(source.cloud, target.cloud, init, options);

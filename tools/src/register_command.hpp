@@ -1,5 +1,5 @@
 // `aimbot register SOURCE TARGET [--init FILE] [--method NAME] [--voxel M]
-// [--max-distance M] --out FILE`: registers two clouds (PLY or PCD) and writes
+// [--max-distance M] [--colour-weight W] --out FILE`: registers two clouds (PLY or PCD) and writes
 // the 4x4 source-to-target transform (p_target = T p_source) as four lines of
 // four numbers. --init reads the same format as the initial guess (default
 // identity).
@@ -14,6 +14,8 @@
 
 #include <Eigen/Geometry>
 
+#include "aimbot/stack/registration.hpp"
+
 namespace aimbot::tools {
 
 struct RegisterCommandOptions {
@@ -21,6 +23,7 @@ struct RegisterCommandOptions {
   std::string method = "fast";
   double voxel_m = 0.02;
   double max_correspondence_m = 0.10;
+  double colour_weight = stack::RegistrationOptions{}.colour_weight;  // fast: 0 = geometric only
 };
 
 int register_command(const RegisterCommandOptions& options);

@@ -123,7 +123,10 @@ RefinementOutput refine_poses(const std::vector<hal::PointCloud>& clouds, const 
       ++out.candidates;
       const double inlier_m = 2.0 * o.registration.voxel_m;
       auto measured_information = [&](const Eigen::Isometry3d& Z) {
-        return edge_information(registration_information(clouds[static_cast<std::size_t>(j)], normals[static_cast<std::size_t>(i)], Z, inlier_m), Z);
+        return edge_information(registration_information(clouds[static_cast<std::size_t>(j)], normals[static_cast<std::size_t>(i)], Z, inlier_m,
+                                                         o.registration.colour_gradient_floor)
+                                    .total(),
+                                Z);
       };
       if (consecutive && consecutive_verified && seq_ok) {
         graph.add_edge({i, j, seed, measured_information(seed), false});

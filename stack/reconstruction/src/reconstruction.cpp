@@ -134,7 +134,7 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
   if (o.register_scans)
     for (std::size_t i = 0; i < n; ++i) {
       targets.emplace_back(coarse[i], o.registration);
-      normals.push_back(detail::prepare_normals(coarse[i]));
+      normals.push_back(detail::prepare_normals(coarse[i], o.registration.colour_weight > 0));
     }
   for (std::size_t i = 0; i < n; ++i) {
     ScanReport& rep = result.scans[i];
@@ -165,7 +165,8 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
             // Where the views cannot tell (a wall slid along), the robot's
             // own increment stands.
             const detail::Mat6 H = detail::registration_information(coarse[i], normals[i - 1], rep.registration.T_target_source,
-                                                                    2.0 * o.registration.voxel_m);
+                                                                    2.0 * o.registration.voxel_m, o.registration.colour_gradient_floor)
+                                         .total();
             int degenerate = 0;
             rep.registration.T_target_source = detail::combine_with_prior(rep.registration.T_target_source, H, prior, 0.05, &degenerate);
             if (degenerate) rep.note = std::to_string(degenerate) + " degenerate direction(s) kept from the pose estimate";

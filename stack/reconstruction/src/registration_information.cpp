@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "aimbot/stack/cloud_ops.hpp"
+#include "aimbot/stack/colour_gradient.hpp"
 
 namespace aimbot::stack::detail {
 namespace {
@@ -32,21 +33,29 @@ Vec6 log_left(const Eigen::Isometry3d& D) {
 
 }  // namespace
 
-TargetWithNormals prepare_normals(const hal::PointCloud& cloud) {
-  TargetWithNormals t{cloud, KdTree(cloud.points)};
+TargetWithNormals prepare_normals(const hal::PointCloud& cloud, bool colour) {
+  TargetWithNormals t{cloud, KdTree(cloud.points), {}, {}};
   if (!t.cloud.has_normals()) estimate_normals(t.cloud, 10);
+  if (colour && cloud.has_colors()) {
+    t.intensity = intensities(t.cloud);
+    if (has_texture(t.intensity)) t.gradient = colour_gradients_from_normals(t.cloud.points, t.intensity, t.cloud.normals, t.tree, 10, 1e30f);
+    else t.intensity.clear();
+  }
   return t;
 }
 
-Mat6 registration_information(const hal::PointCloud& source, const TargetWithNormals& target, const Eigen::Isometry3d& T,
-                              double inlier_m, double effective_pairs) {
-  Mat6 H = Mat6::Zero();
+RegistrationInformation registration_information(const hal::PointCloud& source, const TargetWithNormals& target,
+                                                 const Eigen::Isometry3d& T, double inlier_m, double colour_gradient_floor,
+                                                 double effective_pairs) {
+  Mat6 H = Mat6::Zero(), H_colour = Mat6::Zero();
   double sum_sq = 0;
+  BrightnessFit brightness;  // the exposure change between the views is not texture
   int pairs = 0;
+  const bool colour = !target.gradient.empty() && source.has_colors();
   const Eigen::Matrix3f R = T.linear().cast<float>();
   const Eigen::Vector3f t = T.translation().cast<float>();
-  for (const auto& p : source.points) {
-    const Eigen::Vector3f q = R * p + t;
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    const Eigen::Vector3f q = R * source.points[i] + t;
     const int j = target.tree.nearest(q, static_cast<float>(inlier_m));
     if (j < 0) continue;
     const Eigen::Vector3d n = target.cloud.normals[static_cast<std::size_t>(j)].cast<double>();
@@ -59,10 +68,33 @@ Mat6 registration_information(const hal::PointCloud& source, const TargetWithNor
     H.noalias() += J * J.transpose();
     sum_sq += r * r;
     ++pairs;
+    if (colour) {
+      // The photometric residual of coloured ICP and its Jacobian (gicp.cpp).
+      const Eigen::Vector3d g = target.gradient[static_cast<std::size_t>(j)].cast<double>();
+      const double predicted = target.intensity[static_cast<std::size_t>(j)] + g.dot(qd - target.cloud.points[static_cast<std::size_t>(j)].cast<double>());
+      // In metres, as the registration weighs it (colour_gradient.hpp).
+      const double w = photometric_weight(g, colour_gradient_floor);
+      brightness.add(intensity_of(source.colors[i]), predicted, w);
+      Vec6 Jc;
+      Jc.head<3>() = qd.cross(g);
+      Jc.tail<3>() = g;
+      H_colour.noalias() += w * Jc * Jc.transpose();
+    }
   }
-  if (pairs < 6) return Mat6::Zero();
+  RegistrationInformation info;
+  if (pairs < 6) return info;
   const double sigma2 = std::max(sum_sq / pairs, 1e-6);  // at least 1 mm
-  return H * (effective_pairs / pairs) / sigma2;
+  info.geometric = H * ((effective_pairs / pairs) / sigma2);
+  if (colour) {
+    // The photometric residuals' mean square in m^2, after the exposure
+    // change is fitted out; at least 1 mm as for the geometry. (A floor of
+    // one grey level instead, i.e. more trust in the colour, drifted more:
+    // see the header.)
+    const double sigma2_colour =
+        std::max(brightness.mean_squared_residual(brightness.solve()) * brightness.weight_sum() / pairs, 1e-6);
+    info.photometric = H_colour * ((effective_pairs / pairs) / sigma2_colour);
+  }
+  return info;
 }
 
 Mat6 edge_information(const Mat6& H_left, const Eigen::Isometry3d& Z) {

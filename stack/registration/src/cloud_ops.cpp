@@ -2,6 +2,7 @@
 // plane-regularised covariances (Segal, Haehnel & Thrun 2009, section III.B;
 // the same regularisation small_gicp calls "plane").
 #include "aimbot/stack/cloud_ops.hpp"
+#include "aimbot/stack/colour_gradient.hpp"
 #include "voxel_hash.hpp"
 
 #include <algorithm>
@@ -105,7 +106,8 @@ std::vector<Eigen::Matrix3f> plane_covariances(const std::vector<Eigen::Vector3f
   return covs;
 }
 
-VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, double voxel_m) {
+VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, double voxel_m, const std::vector<float>& intensity,
+                               bool gradients) {
   const float inv = static_cast<float>(1.0 / voxel_m);
   // Pass 1: first and second moments of the raw points per cell, relative to
   // the cell's corner (so float keeps its precision far from the origin). A
@@ -120,14 +122,17 @@ VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, doubl
     Eigen::Vector3f sum = Eigen::Vector3f::Zero();
     float xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
     float n = 0;
+    float c = 0;  // intensity sum
   };
+  const bool colour = !intensity.empty() && intensity.size() == points.size();
   detail::VoxelHash index(points.size() / 4);
   std::vector<Raw> raw;
   std::vector<Eigen::Vector3i> coords;
   std::uint64_t last_key = detail::VoxelHash::kEmpty;
   std::size_t last = 0;
   const float v = static_cast<float>(voxel_m);
-  for (const auto& p : points) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& p = points[i];
     const Eigen::Vector3i c = detail::cell_of(p, inv);
     const std::uint64_t key = detail::cell_key(c.x(), c.y(), c.z());
     if (key != last_key) {
@@ -145,6 +150,7 @@ VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, doubl
     r.xx += q.x() * q.x(); r.xy += q.x() * q.y(); r.xz += q.x() * q.z();
     r.yy += q.y() * q.y(); r.yz += q.y() * q.z(); r.zz += q.z() * q.z();
     r.n += 1;
+    if (colour) r.c += intensity[i];
   }
   // Back to absolute moments in double for the neighbourhood sums.
   std::vector<Moments> cells(raw.size());
@@ -163,8 +169,15 @@ VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, doubl
   VoxelGaussians out;
   out.points.resize(cells.size());
   out.covs.assign(cells.size(), Eigen::Matrix3f::Identity());
+  if (colour) {
+    out.intensities.resize(raw.size());
+    for (std::size_t k = 0; k < raw.size(); ++k) out.intensities[k] = raw[k].c / raw[k].n;
+  }
+  for (std::size_t k = 0; k < cells.size(); ++k) out.points[k] = (cells[k].sum / cells[k].n).cast<float>();
+  const bool fit_gradients = colour && gradients;
+  if (fit_gradients) out.gradients.assign(cells.size(), Eigen::Vector3f::Zero());
+  std::int32_t neighbours[27];
   for (std::size_t k = 0; k < cells.size(); ++k) {
-    out.points[k] = (cells[k].sum / cells[k].n).cast<float>();
     Moments m;
     int occupied = 0;
     const Eigen::Vector3i& c = coords[k];
@@ -177,15 +190,26 @@ VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, doubl
           m.sum += o.sum;
           m.sq += o.sq;
           m.n += o.n;
-          ++occupied;
+          neighbours[occupied++] = j;
         }
-    if (occupied < 3 || m.n < 5) continue;  // isotropic: no shape information
-    const Eigen::Vector3d mean = m.sum / m.n;
-    const Eigen::Matrix3d C = m.sq / m.n - mean * mean.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(C);
-    const Eigen::Matrix3f U = es.eigenvectors().cast<float>();
-    out.covs[k] = U * Eigen::Vector3f(1e-3f, 1.0f, 1.0f).asDiagonal() * U.transpose();
+    if (occupied >= 3 && m.n >= 5) {  // else isotropic: no shape information
+      const Eigen::Vector3d mean = m.sum / m.n;
+      const Eigen::Matrix3d C = m.sq / m.n - mean * mean.transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(C);
+      const Eigen::Matrix3f U = es.eigenvectors().cast<float>();
+      out.covs[k] = U * Eigen::Vector3f(1e-3f, 1.0f, 1.0f).asDiagonal() * U.transpose();
+    }
+    if (!fit_gradients) continue;
+    // The intensity gradient on the same neighbourhood's tangent plane, from
+    // the neighbouring cells' centroids and mean intensities (no search).
+    TangentGradientFit fit(tangent_projector(out.covs[k]));
+    for (int q = 0; q < occupied; ++q) {
+      const auto j = static_cast<std::size_t>(neighbours[q]);
+      if (j == k) continue;
+      fit.add((out.points[j] - out.points[k]).cast<double>(), static_cast<double>(out.intensities[j] - out.intensities[k]));
+    }
+    out.gradients[k] = fit.solve();
   }
   return out;
 }

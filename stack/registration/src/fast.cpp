@@ -31,10 +31,13 @@ PyramidRun run_pyramid(const std::vector<GicpLevel>& src, const std::vector<Gicp
   r.T = init;
   const int n = static_cast<int>(src.size());
   const double d_fine = inlier_distance(o), d_coarse = std::max(o.max_correspondence_m, d_fine);
+  ColourState colour;  // the brightness model carries over from level to level
+  colour.weight = o.colour_weight;
+  colour.gradient_floor = o.colour_gradient_floor;
   for (int l = 0; l < n; ++l) {
     const double a = n > 1 ? static_cast<double>(l) / (n - 1) : 1.0;
     const double d = d_coarse * std::pow(d_fine / d_coarse, a);  // geometric schedule
-    const AlignStats st = gicp_align(src[static_cast<std::size_t>(l)], tgt[static_cast<std::size_t>(l)], d, o.max_iterations, r.T);
+    const AlignStats st = gicp_align(src[static_cast<std::size_t>(l)], tgt[static_cast<std::size_t>(l)], d, o.max_iterations, colour, r.T);
     r.iterations += st.iterations;
     r.degenerate = r.degenerate || st.degenerate;
     r.converged = st.converged;  // the finest level decides

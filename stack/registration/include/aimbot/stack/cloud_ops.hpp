@@ -37,10 +37,17 @@ std::vector<Eigen::Matrix3f> plane_covariances(const std::vector<Eigen::Vector3f
 // of edge voxel_m, the centroid of its points, and the plane-regularised
 // covariance of the raw points in its 3x3x3 cell neighbourhood (identity when
 // fewer than 3 cells or 5 points). Cells in order of their first point.
+// With `intensity` (one value per input point, colour_gradient.hpp) also the
+// mean intensity per cell, and with `gradients` its tangent-plane gradient
+// fitted over the neighbouring cells' centroids (1/m); otherwise those stay
+// empty.
 struct VoxelGaussians {
   std::vector<Eigen::Vector3f> points;
   std::vector<Eigen::Matrix3f> covs;
+  std::vector<float> intensities;
+  std::vector<Eigen::Vector3f> gradients;
 };
-VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, double voxel_m);
+VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, double voxel_m,
+                               const std::vector<float>& intensity = {}, bool gradients = false);
 
 }  // namespace aimbot::stack

@@ -56,6 +56,25 @@ struct RegistrationOptions {
   // about the source centroid, each axis), tried only when the plain start
   // fails its checks; the start with the best inlier ratio wins. 0 = off.
   double fast_search_deg = 30.0;
+  // Fast: coloured GICP (Park, Zhou & Koltun 2017). The objective per level is
+  //   (1 - colour_weight) * sum r_geometric^2 + colour_weight * sum r_colour^2
+  // (the paper's eq. 17), both residuals in metres: r_geometric the GICP
+  // Mahalanobis distance scaled so a plane's normal direction weighs 1 (the
+  // point-to-plane distance); r_colour the intensity residual
+  // C_target(projected) - B(C_source) (0..1, colour_gradient.hpp) over
+  // sqrt(|d|^2 + colour_gradient_floor^2), d the target's intensity gradient
+  // (1/m): the offset along a strong edge, the paper's intensity residual
+  // scaled by 1/floor on faint texture. B is an affine brightness model
+  // (exposure, white balance) refitted every iteration. Applied only when
+  // both clouds have colours and the target's are not constant; otherwise,
+  // or with colour_weight = 0, the method is geometric GICP unchanged.
+  // 0 <= colour_weight < 1; colour_gradient_floor > 0. Measured on the
+  // bench's RGB-D pair (14 cm / 8 deg from identity): 0.05 deg / 1.6 mm
+  // against 0.10 deg / 1.9 mm geometric, and faster (colour lets the finest
+  // level use voxel covariances; see gicp.cpp). Lower weights lose that
+  // (0.8: 0.14 deg / 2.7 mm); a lower floor saturates sharp edges sooner.
+  double colour_weight = 0.99;
+  double colour_gradient_floor = 100.0;  // 1/m
   // ColorIcp (the paper): keep 1 source point in sampling_step; reject a pair
   // when the circular hue difference exceeds hue_threshold_deg or the
   // saturation difference exceeds saturation_threshold (0..1). Hue is not
@@ -94,9 +113,9 @@ RegistrationResult register_clouds(const PointCloud& source, const PointCloud& t
 
 // --- added: a target prepared once (downsampled levels, kd-trees,
 // covariances) for registering many sources to one model. Cheap to copy
-// (shared, immutable). The preparation uses options.voxel_m, fast_levels and
-// covariance_neighbours; register_clouds below must get the same three values
-// (checked: LogicError otherwise). Only the Fast method gains speed; the
+// (shared, immutable). The preparation uses options.voxel_m, fast_levels,
+// covariance_neighbours and whether colour_weight > 0 (colour gradients);
+// register_clouds below must get the same (checked: LogicError otherwise). Only the Fast method gains speed; the
 // other methods use the stored target cloud as register_clouds(cloud) would.
 class PreparedTarget {
  public:
