@@ -35,3 +35,9 @@ target_compile_definitions(bench_planning PRIVATE AIMBOT_DATA_DIR_DEFAULT="${AIM
 aimbot_warnings(bench_planning)
 add_test(NAME benchmark.planning COMMAND bench_planning --out ${CMAKE_BINARY_DIR}/bench_planning_out)
 set_tests_properties(benchmark.planning PROPERTIES LABELS benchmark)
+
+# Pairwise scan-matcher accuracy against the real logs' reference relations
+# (issue 3): what the local matcher reaches before any SLAM.
+add_executable(bench_scan_relations bench_scan_relations.cpp)
+target_link_libraries(bench_scan_relations PRIVATE aimbot_stack_slam aimbot_io aimbot_eval)
+aimbot_warnings(bench_scan_relations)

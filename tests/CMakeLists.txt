@@ -96,3 +96,6 @@ aimbot_test(test_planning test_planning.cpp test_plan_cli.cpp)
 target_link_libraries(test_planning PRIVATE aimbot_stack_planning aimbot_io opencv_core opencv_imgproc)
 target_compile_definitions(test_planning PRIVATE AIMBOT_EXE="$<TARGET_FILE:aimbot>")
 add_dependencies(test_planning aimbot)
+
+aimbot_test(test_scan_graph test_scan_graph.cpp)
+target_link_libraries(test_scan_graph PRIVATE aimbot_stack_slam aimbot_sim)

@@ -5,7 +5,8 @@ add_library(aimbot_stack_slam
   src/probability_grid.cpp
   src/correlative_matcher.cpp
   src/graph_slam.cpp
+  src/scan_graph.cpp
 )
 target_include_directories(aimbot_stack_slam PUBLIC include)
-target_link_libraries(aimbot_stack_slam PUBLIC aimbot_hal Eigen3::Eigen)
+target_link_libraries(aimbot_stack_slam PUBLIC aimbot_hal aimbot_stack_scan_matching Eigen3::Eigen)
 aimbot_warnings(aimbot_stack_slam)

@@ -66,9 +66,12 @@ int slam_command(const SlamCommandOptions& o) {
   std::snprintf(json, sizeof json,
                 "{\"log\": \"%s\", \"scans\": %zu, \"skipped_scans\": %zu, \"keyframes\": %zu, \"submaps\": %zu, "
                 "\"local_fallbacks\": %zu, \"loop_searches\": %zu, \"loop_closures\": %zu, \"optimizations\": %zu, "
+                "\"scan_graph_edges\": %zu, \"scan_graph_loop_edges\": %zu, \"scan_graph_rejected\": %zu, "
+                "\"scan_graph_unmatched\": %zu, \"scan_graph_s\": %.3f, "
                 "\"read_s\": %.3f, \"slam_s\": %.3f, \"log_span_s\": %.3f, \"real_time_factor\": %.2f}",
                 o.log_path.c_str(), st.scans, st.skipped_scans, st.keyframes, st.submaps, st.local_fallbacks,
-                st.loop_searches, st.loop_closures, st.optimizations, read_s, slam_s, span_s,
+                st.loop_searches, st.loop_closures, st.optimizations, st.scan_graph.sequential_edges + st.scan_graph.loop_edges,
+                st.scan_graph.loop_edges, st.scan_graph.rejected, st.scan_graph.unmatched, st.scan_graph.seconds, read_s, slam_s, span_s,
                 slam_s > 0 ? span_s / slam_s : 0.0);
   std::ofstream(o.out_dir + "/timing.json") << json << "\n";
   std::printf("%s\n", json);

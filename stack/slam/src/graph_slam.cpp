@@ -92,6 +92,9 @@ void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_la
     ++stats_.skipped_scans;
     return;
   }
+  if (options_.refine_scan_graph) rec.scan = scan;
+  T_base_laser_ = T_base_laser;
+  refined_.clear();
   // Prediction: odometry increment, or with no odometry the last increment
   // per scan (never a velocity from stamp differences: stamps come in bursts).
   hal::Pose2 increment = last_increment_;
@@ -244,13 +247,31 @@ void GraphSlam::optimize() {
 
 void GraphSlam::finish() {
   if (graph_.size() > 1) optimize();
+  refined_.clear();
+  if (!options_.refine_scan_graph || scans_.size() < 2) return;
+  std::vector<const hal::LaserScan*> scans;
+  std::vector<hal::Pose2> poses;
+  scans.reserve(scans_.size());
+  poses.reserve(scans_.size());
+  for (std::size_t k = 0; k < scans_.size(); ++k) {
+    scans.push_back(&scans_[k].scan);
+    poses.push_back(scan_pose(k));
+  }
+  refined_ = refine_scan_graph(scans, T_base_laser_, poses, options_.scan_graph, &stats_.scan_graph);
+}
+
+hal::Pose2 GraphSlam::scan_pose(std::size_t k) const {
+  if (k < refined_.size()) return refined_[k];
+  const ScanRecord& r = scans_[k];
+  return compose(node_pose(r.keyframe), r.T_key_scan);
 }
 
 std::vector<hal::StampedPose> GraphSlam::trajectory() const {
   std::vector<hal::StampedPose> out;
   out.reserve(scans_.size());
-  for (const ScanRecord& r : scans_) {
-    const hal::Pose2 p = compose(node_pose(r.keyframe), r.T_key_scan);
+  for (std::size_t k = 0; k < scans_.size(); ++k) {
+    const ScanRecord& r = scans_[k];
+    const hal::Pose2 p = scan_pose(k);
     hal::StampedPose sp;
     sp.stamp = r.stamp;
     sp.T = Eigen::Isometry3d::Identity();
@@ -263,8 +284,9 @@ std::vector<hal::StampedPose> GraphSlam::trajectory() const {
 
 hal::OccupancyGrid GraphSlam::map() const {
   ProbabilityGrid grid(options_.map_resolution_m);
-  for (const ScanRecord& r : scans_) {
-    const hal::Pose2 p = compose(node_pose(r.keyframe), r.T_key_scan);
+  for (std::size_t k = 0; k < scans_.size(); ++k) {
+    const ScanRecord& r = scans_[k];
+    const hal::Pose2 p = scan_pose(k);
     grid.insert(Eigen::Vector2d(p.x_m, p.y_m), transformed(p, r.points), transformed(p, r.no_returns));
   }
   return grid.to_occupancy_grid();

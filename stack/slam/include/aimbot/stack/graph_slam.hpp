@@ -24,6 +24,7 @@
 #include "aimbot/stack/correlative_matcher.hpp"
 #include "aimbot/stack/pose_graph.hpp"
 #include "aimbot/stack/probability_grid.hpp"
+#include "aimbot/stack/scan_graph.hpp"
 
 namespace aimbot::stack {
 
@@ -69,11 +70,17 @@ struct GraphSlamOptions {
   int loop_min_node_gap = 1;  // keyframes between a submap's last node and the query
   int optimize_every_keyframes = 10;  // after a new loop edge
   double map_resolution_m = 0.05;
+  // After the last scan: every scan a node, raw scans matched pairwise
+  // (scan_graph.hpp) and the graph optimized from the submap solution.
+  // Keeps a copy of every scan until then.
+  bool refine_scan_graph = true;
+  ScanGraphOptions scan_graph;
 };
 
 struct GraphSlamStats {
   std::size_t scans = 0, skipped_scans = 0, keyframes = 0, submaps = 0;
   std::size_t local_fallbacks = 0, loop_searches = 0, loop_closures = 0, loop_rejected = 0, optimizations = 0;
+  ScanGraphStats scan_graph;  // zero when refine_scan_graph is off
 };
 
 class GraphSlam {
@@ -101,7 +108,9 @@ class GraphSlam {
     hal::Pose2 T_key_scan;   // its pose relative to that node
     std::vector<Eigen::Vector2d> points;      // base frame
     std::vector<Eigen::Vector2d> no_returns;  // base frame, at max range
+    hal::LaserScan scan;                      // kept for the scan graph only
   };
+  hal::Pose2 scan_pose(std::size_t k) const;
   void add_keyframe(ScanRecord& record, const hal::Pose2& T_map_scan, const MatchResult& local, int matched_submap);
   void try_loop_closure(int node, const std::vector<Eigen::Vector2d>& points_base);
   void optimize();
@@ -118,6 +127,8 @@ class GraphSlam {
   hal::Pose2 last_increment_;
   std::optional<hal::Pose2> last_matched_;
   int last_keyframe_ = -1;
+  hal::Pose2 T_base_laser_;
+  std::vector<hal::Pose2> refined_;  // per scan, after finish() with refine_scan_graph
   int keyframes_since_optimize_ = 0;
   bool pending_loop_ = false;
   GraphSlamStats stats_;
