@@ -5,8 +5,12 @@
 // compared with the relation. This isolates the local matcher from SLAM: the
 // benchmark metric cannot beat what the pairwise matches reach.
 //   bench_scan_relations LOG RELATIONS [--max-dt S] [--corr M] [--trim F] [--fit M]
+//                        [--keep-every N --keep-offset K]   (only beams i % N == K: one interlaced sweep)
 // Prints one JSON line: pairs, matched, converged, trans/rot mean of the ICP
 // and of odometry alone.
+//   bench_scan_relations LOG RELATIONS --refine TRAJ.tum [--refine-out OUT.tum] [--graph "key=value ..."]
+// re-runs the scan graph (stack/slam/scan_graph.hpp) from a saved trajectory
+// and prints the metric before and after.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -103,7 +107,8 @@ int refine(const io::LaserLog& log, const std::vector<eval::SlamRelation>& relat
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_scan_relations LOG RELATIONS [--max-dt S] [--corr M] [--trim F] [--fit M]\n");
+    std::fprintf(stderr, "usage: bench_scan_relations LOG RELATIONS [--max-dt S] [--corr M] [--trim F] [--fit M] "
+                 "[--keep-every N --keep-offset K] | --refine TRAJ.tum [--refine-out OUT.tum] [--graph \"key=value ...\"]\n");
     return 2;
   }
   double max_dt_s = 2.0;

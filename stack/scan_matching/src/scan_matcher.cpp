@@ -296,4 +296,30 @@ ScanMatchResult match_scans(const hal::LaserScan& reference, const hal::LaserSca
   return matcher.match(current, initial_guess);
 }
 
+namespace {
+
+// d R(yaw) / d yaw.
+Eigen::Matrix2d rotation_derivative(double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return (Eigen::Matrix2d() << -s, -c, c, -s).finished();
+}
+
+}  // namespace
+
+BaseIncrement laser_increment_to_base(const hal::Pose2& delta_laser, const Eigen::Matrix3d& covariance_laser,
+                                      const hal::Pose2& base_T_laser) {
+  // base_prev -> base_cur = mount (+) delta (+) mount^-1; with t_m the mount's
+  // offset that is t = t_m + R(phi) t_d - R(yaw_d) t_m, yaw = yaw_d.
+  const Eigen::Vector2d t_m(base_T_laser.x_m, base_T_laser.y_m);
+  const Eigen::Vector2d t_d(delta_laser.x_m, delta_laser.y_m);
+  const Eigen::Vector2d t = t_m + rotation(base_T_laser.yaw_rad) * t_d - rotation(delta_laser.yaw_rad) * t_m;
+  Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+  J.topLeftCorner<2, 2>() = rotation(base_T_laser.yaw_rad);
+  J.topRightCorner<2, 1>() = -rotation_derivative(delta_laser.yaw_rad) * t_m;
+  BaseIncrement out;
+  out.delta_base = {t.x(), t.y(), delta_laser.yaw_rad};
+  out.covariance = J * covariance_laser * J.transpose();
+  return out;
+}
+
 }  // namespace aimbot::stack

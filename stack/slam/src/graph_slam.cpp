@@ -162,11 +162,11 @@ void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, cons
     const double dist = std::hypot(z.x_m, z.y_m);
     const double sxy = options_.odom_sigma_xy_floor_m + options_.odom_sigma_xy_per_m * dist;
     const double syaw = options_.odom_sigma_yaw_floor_rad + options_.odom_sigma_yaw_per_rad * std::abs(z.yaw_rad);
-    graph_.add_edge({last_keyframe_, node, z, Eigen::Vector3d(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw)).asDiagonal(), false});
+    graph_.add_edge({last_keyframe_, node, z, diagonal_information(sxy, syaw), false});
   } else if (last_keyframe_ >= 0 && !(matched >= 0 && local.ok)) {
     // No odometry and no match: keep the graph connected with a weak edge.
     graph_.add_edge({last_keyframe_, node, between(node_pose(last_keyframe_), T_map_scan),
-                     Eigen::Vector3d(1.0, 1.0, 1.0).asDiagonal(), false});
+                     diagonal_information(1.0, 1.0), false});
   }
   last_keyframe_ = node;
   rec.keyframe = node;

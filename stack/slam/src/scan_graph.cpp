@@ -101,15 +101,13 @@ void add_loop_pairs(const std::vector<hal::Pose2>& poses, const ScanGraphOptions
   }
 }
 
-// Covariance of the residual e = z^-1 (T_ref^-1 T_cur) (pose_graph.hpp) from
-// the matcher's covariance of the laser-frame delta: rotated into base by the
-// mount, then into the measurement's frame (the lever arm is neglected).
-Eigen::Matrix3d residual_information(const ScanMatchResult& r, const hal::Pose2& T_base_laser, const hal::Pose2& z,
-                                     const ScanGraphOptions& o) {
-  const double a = T_base_laser.yaw_rad - z.yaw_rad;
+// Information of the residual e = z^-1 (T_ref^-1 T_cur) (pose_graph.hpp) from
+// the match's covariance in base (laser_increment_to_base), rotated into the
+// measurement's frame, plus the floor.
+Eigen::Matrix3d residual_information(const Eigen::Matrix3d& covariance_base, const hal::Pose2& z, const ScanGraphOptions& o) {
   Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
-  G.topLeftCorner<2, 2>() << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
-  Eigen::Matrix3d cov = G * r.covariance * G.transpose();
+  G.topLeftCorner<2, 2>() << std::cos(z.yaw_rad), std::sin(z.yaw_rad), -std::sin(z.yaw_rad), std::cos(z.yaw_rad);
+  Eigen::Matrix3d cov = G * covariance_base * G.transpose();
   cov.diagonal() += Eigen::Vector3d(o.sigma_floor_m * o.sigma_floor_m, o.sigma_floor_m * o.sigma_floor_m,
                                     o.sigma_floor_rad * o.sigma_floor_rad);
   return cov.inverse();
@@ -147,15 +145,15 @@ std::vector<hal::Pose2> refine_scan_graph(const std::vector<const hal::LaserScan
       const hal::Pose2 prior = between(poses[static_cast<std::size_t>(p.ref)], poses[static_cast<std::size_t>(p.cur)]);
       const hal::Pose2 guess = compose(compose(T_laser_base, prior), T_base_laser);
       const ScanMatchResult r = matcher.match(*scans[static_cast<std::size_t>(p.cur)], guess);
-      const hal::Pose2 z = compose(compose(T_base_laser, r.delta), T_laser_base);
-      const hal::Pose2 correction = between(prior, z);
+      const BaseIncrement z = laser_increment_to_base(r.delta, r.covariance, T_base_laser);
+      const hal::Pose2 correction = between(prior, z.delta_base);
       if (!r.converged || r.inlier_ratio < o.min_inlier_ratio || r.rmse_m > o.max_rmse_m ||
           std::hypot(correction.x_m, correction.y_m) > o.max_correction_m ||
           std::abs(correction.yaw_rad) > o.max_correction_rad) {
         ++stats.rejected;
         continue;
       }
-      graph.add_edge({p.ref, p.cur, z, residual_information(r, T_base_laser, z, o), true});
+      graph.add_edge({p.ref, p.cur, z.delta_base, residual_information(z.covariance, z.delta_base, o), true});
       if (p.loop) ++stats.loop_edges;
       else {
         ++stats.sequential_edges;
@@ -169,13 +167,12 @@ std::vector<hal::Pose2> refine_scan_graph(const std::vector<const hal::LaserScan
       const hal::Pose2 prior = between(poses[static_cast<std::size_t>(i - 1)], poses[static_cast<std::size_t>(i)]);
       const double sxy = o.motion_prior_sigma_m + o.motion_prior_sigma_per_m * std::hypot(prior.x_m, prior.y_m);
       const double syaw = o.motion_prior_sigma_rad + o.motion_prior_sigma_per_rad * std::abs(prior.yaw_rad);
-      graph.add_edge({i - 1, i, prior, Eigen::Vector3d(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw)).asDiagonal(), false});
+      graph.add_edge({i - 1, i, prior, diagonal_information(sxy, syaw), false});
       if (!linked[static_cast<std::size_t>(i)]) ++stats.unmatched;
     }
     if (o.absolute_prior_sigma_m > 0) {
       // Edges from the fixed first node act as absolute priors.
-      const double sxy = o.absolute_prior_sigma_m, syaw = o.absolute_prior_sigma_rad;
-      const Eigen::Matrix3d info = Eigen::Vector3d(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw)).asDiagonal();
+      const Eigen::Matrix3d info = diagonal_information(o.absolute_prior_sigma_m, o.absolute_prior_sigma_rad);
       for (int i = 1; i < n; ++i)
         graph.add_edge({0, i, between(T_map_base[0], T_map_base[static_cast<std::size_t>(i)]), info, false});
     }

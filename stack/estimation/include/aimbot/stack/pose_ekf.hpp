@@ -110,16 +110,6 @@ struct PoseEkfCounters {
   int bad_input = 0;
 };
 
-// Converts a scan-matcher result (current laser frame in the reference laser
-// frame, covariance of (x, y, yaw) in that frame) to base_footprint, given the
-// laser's mount pose in base_footprint (planar part).
-struct BaseIncrement {
-  hal::Pose2 delta_base;
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
-};
-BaseIncrement laser_increment_to_base(const hal::Pose2& delta_laser, const Eigen::Matrix3d& covariance_laser,
-                                      const hal::Pose2& base_T_laser);
-
 class PoseEkf {
  public:
   static constexpr int kStateDim = 4;  // x, y, yaw, gyro bias

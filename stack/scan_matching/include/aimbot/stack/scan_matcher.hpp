@@ -146,4 +146,14 @@ class ScanMatcher {
 ScanMatchResult match_scans(const hal::LaserScan& reference, const hal::LaserScan& current,
                             const hal::Pose2& initial_guess, const ScanMatcherConfig& config = {});
 
+// Converts a scan-matcher result (current laser frame in the reference laser
+// frame, covariance of (x, y, yaw) in that frame) to base_footprint, given the
+// laser's mount pose in base_footprint (planar part).
+struct BaseIncrement {
+  hal::Pose2 delta_base;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+};
+BaseIncrement laser_increment_to_base(const hal::Pose2& delta_laser, const Eigen::Matrix3d& covariance_laser,
+                                      const hal::Pose2& base_T_laser);
+
 }  // namespace aimbot::stack

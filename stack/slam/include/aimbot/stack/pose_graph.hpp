@@ -28,6 +28,12 @@ struct PoseGraphEdge {
   bool robust = false;     // Huber kernel (loop closures)
 };
 
+// Information of independent (x, y) and yaw errors with these sigmas.
+inline Eigen::Matrix3d diagonal_information(double sigma_xy_m, double sigma_yaw_rad) {
+  const double ixy = 1.0 / (sigma_xy_m * sigma_xy_m);
+  return Eigen::Vector3d(ixy, ixy, 1.0 / (sigma_yaw_rad * sigma_yaw_rad)).asDiagonal();
+}
+
 struct PoseGraphOptions {
   int max_iterations = 30;
   double huber_delta = 1.0;     // on the whitened residual norm (sigmas)
