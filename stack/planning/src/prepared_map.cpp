@@ -7,16 +7,6 @@
 
 namespace aimbot::stack::planning {
 
-bool PreparedMap::cell_of(const Eigen::Vector2d& p, int* c, int* r) const {
-  if (width <= 0) return false;
-  const Eigen::Vector2d q = (p - origin_m) / resolution_m;
-  const int cc = static_cast<int>(std::floor(q.x())), rr = static_cast<int>(std::floor(q.y()));
-  if (cc < 0 || rr < 0 || cc >= width || rr >= height) return false;
-  *c = cc;
-  *r = rr;
-  return true;
-}
-
 PreparedMap prepare_map(const hal::OccupancyGrid& grid, const MapFilterConfig& cfg) {
   PreparedMap m;
   prepare_map(grid, cfg, m);

@@ -6,6 +6,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/huber.hpp"
 
 namespace aimbot::stack {
 namespace {
@@ -22,13 +23,6 @@ Eigen::Isometry3d perturbed(const Eigen::Isometry3d& T, const Vec6& x) {
   const double angle = x.tail<3>().norm();
   if (angle > 0.0) out.linear() = Eigen::AngleAxisd(angle, x.tail<3>() / angle).toRotationMatrix() * T.linear();
   return out;
-}
-
-// Huber weight for a whitened residual norm e: 1 inside delta, delta/e beyond.
-double huber_weight(double e, double delta) { return e <= delta ? 1.0 : delta / e; }
-double huber_cost(double e2, double delta) {
-  const double e = std::sqrt(e2);
-  return e <= delta ? e2 : 2.0 * delta * e - delta * delta;
 }
 
 }  // namespace
@@ -60,7 +54,7 @@ double PoseGraph3d::chi2(const std::vector<Eigen::Isometry3d>& poses, double hub
   for (const auto& e : edges_) {
     const Vec6 r = residual(poses[static_cast<std::size_t>(e.from)], poses[static_cast<std::size_t>(e.to)], e.measurement);
     const double e2 = r.dot(e.information * r);
-    sum += e.robust ? huber_cost(e2, huber_delta) : e2;
+    sum += e.robust ? hal::huber_cost(e2, huber_delta) : e2;
   }
   return sum;
 }
@@ -103,7 +97,7 @@ PoseGraph3dResult PoseGraph3d::optimize(const PoseGraph3dOptions& options) {
         J.col(k) = (residual(perturbed(Ti, d), Tj, e.measurement) - residual(perturbed(Ti, -d), Tj, e.measurement)) / (2 * h);
         J.col(6 + k) = (residual(Ti, perturbed(Tj, d), e.measurement) - residual(Ti, perturbed(Tj, -d), e.measurement)) / (2 * h);
       }
-      const double w = e.robust ? huber_weight(std::sqrt(r.dot(e.information * r)), options.huber_delta) : 1.0;
+      const double w = e.robust ? hal::huber_weight(std::sqrt(r.dot(e.information * r)), options.huber_delta) : 1.0;
       const Mat6 W = w * e.information;
       const int bi = block[static_cast<std::size_t>(e.from)], bj = block[static_cast<std::size_t>(e.to)];
       const int ends[2] = {bi, bj};

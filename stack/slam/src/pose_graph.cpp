@@ -5,6 +5,8 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include "aimbot/hal/huber.hpp"
+
 namespace aimbot::stack {
 
 namespace {
@@ -39,14 +41,6 @@ Linearized linearize(const hal::Pose2& ti, const hal::Pose2& tj, const hal::Pose
   return l;
 }
 
-// Huber weight on the whitened residual norm r: 1 inside delta, delta / r outside.
-double robust_weight(double r, double delta) { return r <= delta ? 1.0 : delta / r; }
-
-double robust_cost(double r2, double delta) {
-  const double r = std::sqrt(r2);
-  return r <= delta ? r2 : 2.0 * delta * r - delta * delta;
-}
-
 }  // namespace
 
 int PoseGraph::add_node(const hal::Pose2& T_map_node, bool fixed) {
@@ -62,7 +56,7 @@ double PoseGraph::chi2(const PoseGraphOptions& o) const {
   for (const PoseGraphEdge& e : edges_) {
     const Linearized l = linearize(poses_[static_cast<std::size_t>(e.from)], poses_[static_cast<std::size_t>(e.to)], e.measurement);
     const double r2 = l.e.dot(e.information * l.e);
-    sum += e.robust ? robust_cost(r2, o.huber_delta) : r2;
+    sum += e.robust ? hal::huber_cost(r2, o.huber_delta) : r2;
   }
   return sum;
 }
@@ -95,7 +89,7 @@ PoseGraphResult PoseGraph::optimize(const PoseGraphOptions& o) {
     Eigen::VectorXd b = Eigen::VectorXd::Zero(3 * free_count);
     for (const PoseGraphEdge& e : edges_) {
       const Linearized l = linearize(poses_[static_cast<std::size_t>(e.from)], poses_[static_cast<std::size_t>(e.to)], e.measurement);
-      const double w = e.robust ? robust_weight(std::sqrt(l.e.dot(e.information * l.e)), o.huber_delta) : 1.0;
+      const double w = e.robust ? hal::huber_weight(std::sqrt(l.e.dot(e.information * l.e)), o.huber_delta) : 1.0;
       const Eigen::Matrix3d info = w * e.information;
       const int vi = var[static_cast<std::size_t>(e.from)], vj = var[static_cast<std::size_t>(e.to)];
       const Eigen::Matrix3d* J[2] = {&l.A, &l.B};

@@ -36,7 +36,10 @@ struct CoverageGrid {
   Eigen::Vector2d center(std::size_t i) const {
     return origin_m + resolution_m * Eigen::Vector2d(static_cast<double>(i % width) + 0.5, static_cast<double>(i / width) + 0.5);
   }
-  bool cell_of(const Eigen::Vector2d& p, int* c, int* r) const;
+  // false when p is outside the grid.
+  bool cell_of(const Eigen::Vector2d& p, int* c, int* r) const {
+    return grid_cell_of(origin_m, resolution_m, width, height, p, c, r);
+  }
 };
 
 // seed: a position in the robot's free space (nullopt: the largest component).

@@ -7,6 +7,7 @@
 // are metres; positions are map-frame metres (cell centres).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +29,20 @@ struct MapFilterConfig {
   bool keep_seen_obstacles = true;
 };
 
+// The cell (column c, row r) holding p, for a grid of width x height cells
+// of resolution_m whose cell (0,0) has its lower-left corner at origin_m;
+// false when p is outside. Shared by PreparedMap and CoverageGrid.
+inline bool grid_cell_of(const Eigen::Vector2d& origin_m, double resolution_m, int width, int height,
+                         const Eigen::Vector2d& p, int* c, int* r) {
+  if (width <= 0) return false;
+  const Eigen::Vector2d q = (p - origin_m) / resolution_m;
+  const int cc = static_cast<int>(std::floor(q.x())), rr = static_cast<int>(std::floor(q.y()));
+  if (cc < 0 || rr < 0 || cc >= width || rr >= height) return false;
+  *c = cc;
+  *r = rr;
+  return true;
+}
+
 struct PreparedMap {
   int width = 0, height = 0;
   double resolution_m = 0.05;
@@ -41,7 +56,9 @@ struct PreparedMap {
     return origin_m + resolution_m * Eigen::Vector2d(c + 0.5, r + 0.5);
   }
   // false when p is outside the map.
-  bool cell_of(const Eigen::Vector2d& p, int* c, int* r) const;
+  bool cell_of(const Eigen::Vector2d& p, int* c, int* r) const {
+    return grid_cell_of(origin_m, resolution_m, width, height, p, c, r);
+  }
 };
 
 // Crops, filters, binarizes and distance-transforms `grid` (OpenCV
