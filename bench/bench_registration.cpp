@@ -3,7 +3,7 @@
 // robot), on the Stanford bunny (bun045 -> bun000, ground truth bun.conf) and
 // on a simulated RGB-D pair (seed_lab, ground truth = the true camera poses).
 // Prints one row per registration and a summary with the speed ratio.
-// Usage: bench_registration [all|bunny|rgbd [fast|fast_geom|color_icp|gicp|gicp_wide]] (default all, every method).
+// Usage: bench_registration [all|bunny|rgbd|rgbd_smoothed [fast|fast_geom|fast_knn|color_icp|gicp|gicp_wide]] (default all, every method).
 // Data dir: AIMBOT_DATA_DIR. AIMBOT_BENCH_COLOUR_WEIGHT / AIMBOT_BENCH_COLOUR_FLOOR override fast's colour_weight /
 // colour_gradient_floor (for tuning).
 #include <algorithm>
@@ -23,6 +23,7 @@
 #include "aimbot/io/cloud_io.hpp"
 #include "aimbot/io/stanford_conf.hpp"
 #include "aimbot/stack/registration.hpp"
+#include "aimbot/stack/rgbd_cloud.hpp"
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/sim/simulator.hpp"
 
@@ -90,15 +91,18 @@ void header() {
 // bound (one attempt): PCL's best case, for the speed ratio at equal accuracy.
 // color_icp gets 200 iterations: the paper iterates to convergence.
 // fast_geom is the Fast method with its colour term off (geometric GICP);
-// on the bunny (no colour) it is the same as fast.
+// on the bunny (no colour) it is the same as fast. fast_knn is fast_geom with
+// the finest target covariances from 8 nearest centroids (RGB-D only).
 struct Config {
   const char* label;
   RegistrationMethod method;
   bool wide = false;
   bool geometric = false;
+  bool knn = false;
 };
 const Config kConfigs[] = {{"fast", RegistrationMethod::Fast},
                            {"fast_geom", RegistrationMethod::Fast, false, true},
+                           {"fast_knn", RegistrationMethod::Fast, false, true, true},
                            {"color_icp", RegistrationMethod::ColorIcp},
                            {"gicp", RegistrationMethod::PclGicp},
                            {"gicp_wide", RegistrationMethod::PclGicp, true}};
@@ -110,6 +114,7 @@ RegistrationOptions options_for(const Config& c, double voxel_m, double max_corr
   o.max_correspondence_m = max_corr_m;
   if (c.method == RegistrationMethod::ColorIcp) o.max_iterations = 200;
   if (c.wide) o.gicp_start_correspondence_m = max_corr_m;
+  o.knn_fine_covariances = c.knn;
   if (c.geometric) o.colour_weight = 0.0;
   else if (const char* w = std::getenv("AIMBOT_BENCH_COLOUR_WEIGHT"); w && c.method == RegistrationMethod::Fast)
     o.colour_weight = std::atof(w);
@@ -154,17 +159,19 @@ void bench_bunny(const fs::path& dir) {
   }
 }
 
-// One RGB-D frame of the simulator (as `aimbot sense` takes it) as a cloud in
-// the optical frame, with the true camera pose (ground truth, bench only).
+// One RGB-D frame of the simulator as a cloud in the optical frame, with the
+// true camera pose (ground truth, bench only): raw depth (as `aimbot sense`
+// takes it), or smoothed as the robot makes its scans (rgbd_cloud.hpp).
 std::pair<aimbot::hal::PointCloud, Eigen::Isometry3d> capture(const aimbot::sim::World& world,
                                                               const aimbot::hal::RobotDescription& robot, double x_m,
-                                                              double y_m, double yaw_deg, std::uint64_t seed) {
+                                                              double y_m, double yaw_deg, std::uint64_t seed, bool smoothed) {
   aimbot::sim::SimConfig config;
   config.seed = seed;
   aimbot::sim::Simulator s(world, robot, config, aimbot::hal::Pose2{x_m, y_m, yaw_deg * M_PI / 180.0});
   s.trigger_camera();
   s.step();
   const auto f = s.camera().take_frame();
+  if (smoothed) return {aimbot::stack::rgbd_to_cloud(*f), s.true_T_world_camera_at_last_frame()};
   aimbot::hal::PointCloud c;
   const auto& k = f->intrinsics;
   for (int v = 0; v < k.height_px; ++v)
@@ -178,22 +185,23 @@ std::pair<aimbot::hal::PointCloud, Eigen::Isometry3d> capture(const aimbot::sim:
   return {c, s.true_T_world_camera_at_last_frame()};
 }
 
-void bench_rgbd() {
+void bench_rgbd(bool smoothed) {
+  const char* pair = smoothed ? "rgbd_s" : "rgbd";
   const auto world = aimbot::sim::load_world(std::string(AIMBOT_SOURCE_DIR) + "/worlds/seed_lab.sdf");
   const auto robot = aimbot::hal::load_robot_description(std::string(AIMBOT_SOURCE_DIR) + "/robot/aimbot.urdf");
   // Facing the north-east corner (walls, posters, furniture); the second pose
   // 14 cm and 8 deg on.
-  const auto [ca, Ta] = capture(world, robot, 5.8, 4.2, 40.0, 1);
-  const auto [cb, Tb] = capture(world, robot, 5.92, 4.28, 48.0, 2);
+  const auto [ca, Ta] = capture(world, robot, 5.8, 4.2, 40.0, 1, smoothed);
+  const auto [cb, Tb] = capture(world, robot, 5.92, 4.28, 48.0, 2, smoothed);
   const Eigen::Isometry3d gt = Ta.inverse() * Tb;  // b (source) -> a (target)
   struct { aimbot::hal::PointCloud cloud; } fa{ca}, fb{cb};
   // Kept for `aimbot register` by hand (VIEWPOINT = true camera pose).
   const fs::path keep = fs::temp_directory_path() / "aimbot_bench_registration";
   fs::create_directories(keep);
-  aimbot::io::write_pcd((keep / "rgbd_target.pcd").string(), ca, Ta);
-  aimbot::io::write_pcd((keep / "rgbd_source.pcd").string(), cb, Tb);
-  std::printf("rgbd seed_lab 640x480: source %zu points, target %zu points; true motion %.1f mm, %.2f deg; start = identity\n",
-              fb.cloud.size(), fa.cloud.size(), gt.translation().norm() * 1000, Eigen::AngleAxisd(gt.linear()).angle() * 180 / M_PI);
+  aimbot::io::write_pcd((keep / (std::string(pair) + "_target.pcd")).string(), ca, Ta);
+  aimbot::io::write_pcd((keep / (std::string(pair) + "_source.pcd")).string(), cb, Tb);
+  std::printf("%s seed_lab 640x480 (%s depth): source %zu points, target %zu points; true motion %.1f mm, %.2f deg; start = identity\n",
+              pair, smoothed ? "smoothed" : "raw", fb.cloud.size(), fa.cloud.size(), gt.translation().norm() * 1000, Eigen::AngleAxisd(gt.linear()).angle() * 180 / M_PI);
   header();
   for (const auto& c : kConfigs)
     for (int rep = 0; rep < 3; ++rep) {
@@ -201,7 +209,7 @@ void bench_rgbd() {
       const RegistrationOptions o = options_for(c, 0.02, 0.3);
       double cpu = 0;
       const auto r = timed(fb.cloud, fa.cloud, Eigen::Isometry3d::Identity(), o, cpu);
-      row("rgbd", c.label, 0.02, "identity", r, cpu, gt);
+      row(pair, c.label, 0.02, "identity", r, cpu, gt);
     }
 }
 
@@ -219,7 +227,8 @@ int main(int argc, char** argv) {
   const char* env = std::getenv("AIMBOT_DATA_DIR");
   const fs::path data = env ? env : AIMBOT_DATA_DIR_DEFAULT;
   if (which == "all" || which == "bunny") bench_bunny(data);
-  if (which == "all" || which == "rgbd") bench_rgbd();
+  if (which == "all" || which == "rgbd") bench_rgbd(false);
+  if (which == "all" || which == "rgbd_smoothed") bench_rgbd(true);
   std::printf("\nsummary (failed = not converged, scored at the fallback pose)\n%-7s %-9s %5s  %8s %8s %9s %9s %8s %6s\n",
               "pair", "method", "vox", "rot_max", "rot_med", "trans_max", "trans_med", "cpu_med", "failed");
   for (const auto& [k, s] : g_summary)

@@ -22,8 +22,9 @@ criteria:
   - {metric: recon_fallbacks, op: "==", threshold: 0}
   - {metric: recon_sequential_drift_pct, op: "<=", threshold: 1.0}
   - {metric: recon_refined_drift_pct, op: "<=", threshold: 0.3}
-  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.02}
-  - {metric: recon_completeness_2cm, op: ">=", threshold: 0.95}
+  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.006}  # measured 3.6 mm
+  - {metric: recon_completeness_2cm, op: ">=", threshold: 0.99}
+  - {metric: recon_fscore_1cm, op: ">=", threshold: 0.95}           # measured 0.984
   - {metric: recon_colour_diff_after, op: "<", threshold: 5}
 # The paper's frame-to-frame registration, then multi-view refinement.
 reconstruction:

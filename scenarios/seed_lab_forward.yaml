@@ -17,10 +17,13 @@ criteria:
   - {metric: collisions, op: "==", threshold: 0}
   - {metric: path_length_m, op: ">=", threshold: 1.5}
   - {metric: recon_fallbacks, op: "==", threshold: 0}
-  - {metric: recon_sequential_drift_pct, op: "<=", threshold: 4.5}  # regression guard; the target is 1 % (not met)
-  - {metric: recon_refined_drift_pct, op: "<=", threshold: 2.0}
-  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.02}
-  - {metric: recon_completeness_2cm, op: ">=", threshold: 0.95}
+  # The issue's targets (measured 0.29 % / 0.07 %, RMS 1.6 mm, F 1 cm 0.999;
+  # before the depth smoothing spanned the disparity steps: 4.7 % / 0.80 %).
+  - {metric: recon_sequential_drift_pct, op: "<=", threshold: 1.0}
+  - {metric: recon_refined_drift_pct, op: "<=", threshold: 0.3}
+  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.004}
+  - {metric: recon_completeness_2cm, op: ">=", threshold: 0.99}
+  - {metric: recon_fscore_1cm, op: ">=", threshold: 0.97}
   - {metric: recon_colour_diff_after, op: "<", threshold: 3}
 # The paper's frame-to-frame registration, then multi-view refinement.
 reconstruction:

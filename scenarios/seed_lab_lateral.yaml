@@ -17,18 +17,20 @@ criteria:
   - {metric: collisions, op: "==", threshold: 0}
   - {metric: drive_completed, op: "==", threshold: 1}
   - {metric: recon_fallbacks, op: "==", threshold: 0}
-  # Guards just above the measured 0.42 % / 0.30 % / 1.52 cm / 99.2 % with
-  # coloured GICP (geometric: 5.8 % / 3.2 % / 3.6 cm / 87 %).
-  - {metric: recon_sequential_drift_pct, op: "<=", threshold: 0.55}
-  - {metric: recon_refined_drift_pct, op: "<=", threshold: 0.4}
-  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.017}
-  - {metric: recon_completeness_2cm, op: ">=", threshold: 0.97}
+  # The issue's targets (measured 0.33 % / 0.21 %, RMS 2.7 mm, F 1 cm 0.996).
+  - {metric: recon_sequential_drift_pct, op: "<=", threshold: 1.0}
+  - {metric: recon_refined_drift_pct, op: "<=", threshold: 0.3}
+  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.005}
+  - {metric: recon_completeness_2cm, op: ">=", threshold: 0.99}
+  - {metric: recon_fscore_1cm, op: ">=", threshold: 0.97}
   - {metric: recon_colour_diff_after, op: "<", threshold: 4}
 # The paper's frame-to-frame registration, then multi-view refinement.
 reconstruction:
   enabled: true
-  # Along one flat, postered wall only the texture sees the slide: coloured
-  # GICP (off by default in reconstructions; 0.9 gave 2.1 % / 1.0 %).
+  # Along one flat, postered wall the texture sees the slide best: coloured
+  # GICP (off by default in reconstructions). Since the depth smoothing spans
+  # the disparity steps, geometry sees it too, by the posters' 2 cm relief:
+  # geometric 0.40 % / 0.21 %, RMS 2.3 mm (before: 5.8 % / 3.2 %).
   colour_weight: 0.99
   target: previous
   cluster_filter: false  # the simulator makes no reflection artefacts; 0.2 s a scan saved

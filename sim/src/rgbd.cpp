@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/sim/sensors.hpp"
@@ -52,6 +53,14 @@ void RgbdModel::primary_rays_only(const Scene& scene, const Eigen::Isometry3d& T
     scene.raycaster().cast_distance_only(origins, d, 8, static_cast<float>(config_.range_max_m) * 1.5f, true,
                                          t.data() + base);
   }
+}
+
+void RgbdModel::true_depth(const Scene& scene, const Eigen::Isometry3d& T_world_optical, std::vector<float>& depth_m) const {
+  std::vector<float> t;
+  primary_rays_only(scene, T_world_optical, t);  // directions have optical z = 1: t is the depth
+  depth_m.assign(t.size(), std::numeric_limits<float>::infinity());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (std::isfinite(t[i])) depth_m[static_cast<std::size_t>(pixel_of_ray_[i])] = t[i];
 }
 
 hal::RgbdFrame RgbdModel::render(const Scene& scene, const Eigen::Isometry3d& T_world_optical, hal::Stamp stamp,

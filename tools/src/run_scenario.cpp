@@ -81,7 +81,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   SensorDigest digest;
   FrameWriter frames(opt.out_dir + "/frames", sc.capture.save_frames);
   std::unique_ptr<ScanSession> scan_session;
-  if (sc.reconstruction.enabled) scan_session = std::make_unique<ScanSession>(sc.reconstruction, simulator.scene(), opt.out_dir, config.seed);
+  if (sc.reconstruction.enabled) scan_session = std::make_unique<ScanSession>(sc.reconstruction, simulator.scene(), config.camera, opt.out_dir, config.seed);
   std::unique_ptr<StopScanner> stops;
   std::vector<ScanStop> stop_list = sc.scan_stops;
   if (sc.scan_stops_from_plan) {

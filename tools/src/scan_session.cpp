@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "aimbot/eval/model_metrics.hpp"
+#include "aimbot/hal/error.hpp"
 #include "aimbot/io/scan_folder.hpp"
 #include "aimbot/io/tum.hpp"
 #include "aimbot/stack/rgbd_cloud.hpp"
@@ -44,8 +45,9 @@ void set_drift(eval::MetricsReport& r, const std::string& prefix, const ChainDri
 
 }  // namespace
 
-ScanSession::ScanSession(const ReconstructionRun& run, const sim::Scene& scene, std::string out_dir, std::uint64_t seed)
-    : run_(run), out_dir_(std::move(out_dir)) {
+ScanSession::ScanSession(const ReconstructionRun& run, const sim::Scene& scene, const sim::CameraConfig& camera,
+                         std::string out_dir, std::uint64_t seed)
+    : run_(run), out_dir_(std::move(out_dir)), scene_(&scene), truth_camera_(camera) {
   surface_ = sim::sample_surface(scene, run.surface_spacing_m, seed);
   seen_.assign(surface_.size(), 0);
   std::filesystem::remove_all(out_dir_ + "/scans");  // a rerun must not fuse the last run's scans
@@ -53,16 +55,21 @@ ScanSession::ScanSession(const ReconstructionRun& run, const sim::Scene& scene, 
 
 void ScanSession::record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_world_camera_estimate,
                          const Eigen::Isometry3d& T_world_camera_true) {
-  io::write_scan(out_dir_ + "/scans", kScenarioEpochUnixS + frame.stamp, stack::rgbd_to_cloud(frame), T_world_camera_estimate);
+  io::write_scan(out_dir_ + "/scans", kScenarioEpochUnixS + frame.stamp, stack::rgbd_to_cloud(frame, 1, run_.depth_smoothing), T_world_camera_estimate);
   truth_.push_back(T_world_camera_true);
   estimate_.push_back(T_world_camera_estimate);
   // Which truth samples this frame saw: in the image, within the range the
-  // reconstruction keeps, facing the camera, and at the depth the camera
-  // measured there (not hidden behind something nearer).
+  // reconstruction keeps, facing the camera, where the camera measured a
+  // depth, and not hidden: at the exact depth of that pixel's ray (a looser
+  // test against the measured depth counted the wall behind a poster 2 cm
+  // proud of it as seen, and scored sharp models as incomplete there).
   const auto& k = frame.intrinsics;
+  truth_camera_.true_depth(*scene_, T_world_camera_true, true_depth_);
+  AIMBOT_CHECK(true_depth_.size() == frame.depth_m.size(), "the truth camera renders the frame's size");
   const Eigen::Isometry3f T_camera_world = T_world_camera_true.inverse().cast<float>();
   const Eigen::Vector3f camera_world = T_world_camera_true.translation().cast<float>();
   const float max_range2 = static_cast<float>(run_.options.model_max_range_m * run_.options.model_max_range_m);
+  const float pixel_per_m = static_cast<float>(1.0 / k.fx_px);
   for (std::size_t i = 0; i < surface_.size(); ++i) {
     if (seen_[i]) continue;
     const Eigen::Vector3f p = T_camera_world * surface_[i].position_m;
@@ -70,9 +77,17 @@ void ScanSession::record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T
     const int u = static_cast<int>(std::lround(k.fx_px * p.x() / p.z() + k.cx_px));
     const int v = static_cast<int>(std::lround(k.fy_px * p.y() / p.z() + k.cy_px));
     if (u < 0 || v < 0 || u >= k.width_px || v >= k.height_px) continue;
-    if (surface_[i].normal.dot(camera_world - surface_[i].position_m) <= 0.0f) continue;
-    const float d = frame.depth_m[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u)];
-    if (d > 0.0f && std::abs(d - p.z()) < 0.02f + 0.01f * p.z() * p.z()) seen_[i] = 1;
+    const Eigen::Vector3f to_camera = camera_world - surface_[i].position_m;
+    const float facing = surface_[i].normal.dot(to_camera.normalized());
+    if (facing <= 0.0f) continue;
+    const std::size_t px = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u);
+    if (!(frame.depth_m[px] > 0.0f)) continue;
+    // The sample is up to ~0.7 px off the pixel's ray: on a surface at
+    // incidence theta its depth differs from the ray's by up to
+    // 0.7 px * z / f * tan(theta) (tan capped at the camera's 78 deg limit).
+    const float tan_incidence = std::min(5.0f, std::sqrt(std::max(0.0f, 1.0f - facing * facing)) / facing);
+    const float tolerance = 0.003f + 0.7f * p.z() * pixel_per_m * tan_incidence;
+    if (std::abs(true_depth_[px] - p.z()) < tolerance) seen_[i] = 1;
   }
 }
 

@@ -14,7 +14,9 @@
 #include "aimbot/eval/metrics_report.hpp"
 #include "aimbot/hal/types.hpp"
 #include "aimbot/sim/groundtruth.hpp"
+#include "aimbot/sim/sensors.hpp"
 #include "aimbot/stack/reconstruction.hpp"
+#include "aimbot/stack/rgbd_cloud.hpp"
 
 namespace aimbot::tools {
 
@@ -24,6 +26,7 @@ struct ReconstructionRun {
   std::string pose_source = "odometry";  // "odometry" (wheel odometry) or "slam" (the SLAM pose)
   double surface_spacing_m = 0.01;       // ground-truth sampling for the metrics
   stack::ReconstructionOptions options;
+  stack::DepthSmoothing depth_smoothing;  // robot side: depth image -> scan cloud
   // Side-by-side comparison (benchmarks): each method again on the same
   // scans, sequential registration only (no refinement, no colour step),
   // reported as recon_<method>_drift_pct etc.; with compare_reregister_every
@@ -37,7 +40,10 @@ constexpr double kScenarioEpochUnixS = 1767225600.0;
 
 class ScanSession {
  public:
-  ScanSession(const ReconstructionRun& run, const sim::Scene& scene, std::string out_dir, std::uint64_t seed);
+  // `scene` and `camera` (the simulated camera's configuration) must outlive
+  // the session: they give the true depth for the visibility of the samples.
+  ScanSession(const ReconstructionRun& run, const sim::Scene& scene, const sim::CameraConfig& camera, std::string out_dir,
+              std::uint64_t seed);
 
   // Robot side: save the frame with its pose estimate. Evaluation side: the
   // true camera pose and the visibility of the truth samples.
@@ -55,6 +61,9 @@ class ScanSession {
  private:
   ReconstructionRun run_;
   std::string out_dir_;
+  const sim::Scene* scene_;
+  sim::RgbdModel truth_camera_;  // the same rays as the camera, exact depth
+  std::vector<float> true_depth_;
   std::vector<sim::SurfacePoint> surface_;
   std::vector<std::uint8_t> seen_;
   std::vector<Eigen::Isometry3d> truth_, estimate_;

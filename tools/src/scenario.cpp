@@ -153,6 +153,10 @@ Scenario load_scenario(const std::string& path) {
     throw input_error(path, "reconstruction.pose_source", "must be 'odometry' or 'slam'");
   s.reconstruction.surface_spacing_m = recon.number("surface_spacing_m", s.reconstruction.surface_spacing_m, 0.002, 0.5);
   read_reconstruction_options(recon, s.reconstruction.options);
+  auto& ds = s.reconstruction.depth_smoothing;
+  ds.radius_px = recon.integer("depth_smoothing_px", ds.radius_px, 0, 10);
+  ds.range_sigma_k = recon.number("depth_smoothing_sigma_k", ds.range_sigma_k, 1e-5, 0.1);
+  ds.gate_sigmas = recon.number("depth_smoothing_gate_sigmas", ds.gate_sigmas, 0.1, 100.0);
   for (const std::string& m : recon.strings("compare_methods"))
     s.reconstruction.compare_methods.push_back(stack::parse_registration_method(m, path + ": reconstruction.compare_methods"));
   s.reconstruction.compare_reregister_every = recon.integer("compare_reregister_every", 0, 0, 1000);

@@ -7,9 +7,8 @@
 // fails its checks, extra starts rotated about the source centroid are tried
 // and the best inlier ratio wins (a cheap rotation search; no ground truth).
 // Covariances: voxel Gaussians (raw moments per cell, no neighbour search) at
-// every level, except the target's finest level, which takes the k nearest
-// voxel centroids: measured more accurate on noisy RGB-D (0.11 vs 0.15 deg on
-// the bench pair) and paid once per target when it is a PreparedTarget.
+// every level, but the target's finest level of sparse clouds from the k
+// nearest voxel centroids (registration.hpp: when the search pays).
 #include <cmath>
 
 #include "registration_internal.hpp"

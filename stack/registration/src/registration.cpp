@@ -50,9 +50,10 @@ std::string fmt(const char* f, double a, double b) {
 bool valid_options(const RegistrationOptions& o, std::string& why) {
   if (!(o.voxel_m >= 0) || !(o.max_correspondence_m > 0) || o.max_iterations < 1 || o.fast_levels < 0 ||
       o.sampling_step < 1 || !(o.gicp_growth_factor > 1) || !(o.gicp_start_correspondence_m > 0) ||
-      !(o.colour_weight >= 0 && o.colour_weight < 1) || !(o.colour_gradient_floor > 0)) {
+      !(o.colour_weight >= 0 && o.colour_weight < 1) || !(o.colour_gradient_floor > 0) ||
+      !(o.knn_fine_max_points_per_cell >= 0)) {
     why = "invalid options (need voxel_m >= 0, max_correspondence_m > 0, max_iterations >= 1, fast_levels >= 0, "
-          "sampling_step >= 1, gicp_growth_factor > 1, gicp_start_correspondence_m > 0, 0 <= colour_weight < 1, colour_gradient_floor > 0)";
+          "sampling_step >= 1, gicp_growth_factor > 1, gicp_start_correspondence_m > 0, 0 <= colour_weight < 1, colour_gradient_floor > 0, knn_fine_max_points_per_cell >= 0)";
     return false;
   }
   return true;
@@ -99,8 +100,10 @@ RegistrationResult register_clouds(const PointCloud& source, const PreparedTarge
   const auto& prep = target.impl();
   AIMBOT_CHECK(prep.options.voxel_m == options.voxel_m && prep.options.fast_levels == options.fast_levels &&
                    prep.options.covariance_neighbours == options.covariance_neighbours &&
+                   prep.options.knn_fine_covariances == options.knn_fine_covariances &&
+                   prep.options.knn_fine_max_points_per_cell == options.knn_fine_max_points_per_cell &&
                    (prep.options.colour_weight > 0) == (options.colour_weight > 0),
-               "PreparedTarget built with other voxel_m/fast_levels/covariance_neighbours/colour use");
+               "PreparedTarget built with other voxel_m/fast_levels/covariance_neighbours/knn_fine_covariances/colour use");
   std::string why;
   if (!valid_options(options, why)) return reject(why, init, t0);
   if (!init.matrix().allFinite()) return reject("non-finite initial guess", Eigen::Isometry3d::Identity(), t0);

@@ -76,6 +76,10 @@ class RgbdModel {
                    hal::RgbdFrame& frame, ColourGains* gains_out = nullptr) const;
   // The bare pass a benchmark compares against: the same rays, distance only.
   void primary_rays_only(const Scene& scene, const Eigen::Isometry3d& T_world_optical, std::vector<float>& t) const;
+  // Ground truth for evaluation: the exact depth (m) of every pixel, row
+  // major: no noise, quantization or validity gates; +inf where nothing is
+  // hit within 1.5 x range_max_m.
+  void true_depth(const Scene& scene, const Eigen::Isometry3d& T_world_optical, std::vector<float>& depth_m) const;
 
  private:
   CameraConfig config_;
