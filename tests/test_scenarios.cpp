@@ -83,6 +83,8 @@ TEST(Scenario, OutOfRangeAndMalformedValuesNameTheKey) {
            {"", "  imu: {magnetic_zones: [{x_min_m: 1}]}\n", "sensors.imu.magnetic_zones[0].x_max_m"},
            {"physics_rate_hz: fast\n", "", "physics_rate_hz"},
            {"obstacles:\n  - {radius_m: 0.2}\n", "", "obstacles[0].waypoints"},
+           {"reconstruction: {enabled: true, depth_smoothing_px: 40}\n", "", "reconstruction.depth_smoothing_px"},
+           {"reconstruction: {depth_smoothing_sigma_k: -1}\n", "", "reconstruction.depth_smoothing_sigma_k"},
        }) {
     const std::string msg = input_error_of([&] { load_scenario(small_scenario(dir, c.extra, c.sensors_extra)); });
     EXPECT_NE(msg.find(c.needle), std::string::npos) << c.extra << " -> '" << msg << "'";
