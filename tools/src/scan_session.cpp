@@ -69,7 +69,7 @@ void ScanSession::record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T
   const Eigen::Isometry3f T_camera_world = T_world_camera_true.inverse().cast<float>();
   const Eigen::Vector3f camera_world = T_world_camera_true.translation().cast<float>();
   const float max_range2 = static_cast<float>(run_.options.model_max_range_m * run_.options.model_max_range_m);
-  const float pixel_per_m = static_cast<float>(1.0 / k.fx_px);
+  const float pixel_angle_rad = static_cast<float>(1.0 / k.fx_px);
   for (std::size_t i = 0; i < surface_.size(); ++i) {
     if (seen_[i]) continue;
     const Eigen::Vector3f p = T_camera_world * surface_[i].position_m;
@@ -86,7 +86,7 @@ void ScanSession::record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T
     // incidence theta its depth differs from the ray's by up to
     // 0.7 px * z / f * tan(theta) (tan capped at the camera's 78 deg limit).
     const float tan_incidence = std::min(5.0f, std::sqrt(std::max(0.0f, 1.0f - facing * facing)) / facing);
-    const float tolerance = 0.003f + 0.7f * p.z() * pixel_per_m * tan_incidence;
+    const float tolerance = 0.003f + 0.7f * p.z() * pixel_angle_rad * tan_incidence;
     if (std::abs(true_depth_[px] - p.z()) < tolerance) seen_[i] = 1;
   }
 }

@@ -33,7 +33,8 @@ std::vector<float> smooth_depth(const hal::RgbdFrame& f, const DepthSmoothing& s
       // evaluated at the centre: a plane's inverse depth is linear in the
       // pixel coordinates, so the fit is unbiased on slanted surfaces even
       // where the window is cut by the image border or by an edge. A plain
-      // mean is not: it moved oblique walls by 2 cm at the image border.
+      // mean is not: it moved oblique walls by 2-4 mm at the image border
+      // and at the range limit (test_rgbd_cloud).
       float s0 = 0, su = 0, sv = 0, suu = 0, svv = 0, suv = 0, sd = 0, sud = 0, svd = 0;
       for (int dv = std::max(-r, -v); dv <= std::min(r, h - 1 - v); ++dv) {
         const float* row = &f.depth_m[static_cast<std::size_t>(v + dv) * w];

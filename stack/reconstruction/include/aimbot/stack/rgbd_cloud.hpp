@@ -22,9 +22,11 @@ namespace aimbot::stack {
 // surface becomes terraces fixed in the camera: registration then snaps
 // views to the terraces. Measured on seed_lab_forward (frame to frame /
 // refined drift, model RMS): sigma_r = noise, radius 2: 3.99 % / 0.79 %,
-// 1.56 cm; 3 x noise: 1.41 % / 0.15 %, 6.2 mm; 4 x noise, radius 4 (the
-// default, near KinectFusion's 4.5 px / 3 cm at 2 m): 0.13 % / 0.06 %,
-// 1.7 mm. Depth jumps beyond the gate (16 cm at 3 m) stay sharp.
+// 1.56 cm; 3 x noise, radius 2: 1.41 % / 0.15 %, 6.2 mm; 4 x noise,
+// radius 4 (the default, near KinectFusion's 4.5 px / 3 cm at 2 m):
+// 0.22 % / 0.07 %, 1.6 mm. Depth jumps beyond the gate (16 cm at 3 m) stay
+// sharp. The value is a weighted plane fit in inverse depth over the
+// window, evaluated at the pixel (unbiased where the window is one-sided).
 struct DepthSmoothing {
   int radius_px = 4;               // 0 = off
   double range_sigma_k = 0.006;    // sigma_r = range_sigma_k * z^2 (m^-1)
