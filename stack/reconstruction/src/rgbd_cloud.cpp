@@ -23,6 +23,10 @@ std::vector<float> smooth_depth(const hal::RgbdFrame& f, const DepthSmoothing& s
   const float table_per_unit = static_cast<float>(kTable - 1) / (gate * gate);
   std::vector<float> range_weight(static_cast<std::size_t>(kTable));
   for (int i = 0; i < kTable; ++i) range_weight[static_cast<std::size_t>(i)] = std::exp(-0.5f * static_cast<float>(i) / table_per_unit);
+  // Inverse depths once per pixel, not once per window they fall in.
+  std::vector<float> inverse(f.depth_m.size(), 0.0f);
+  for (std::size_t i = 0; i < inverse.size(); ++i)
+    if (f.depth_m[i] > 0.0f) inverse[i] = 1.0f / f.depth_m[i];
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const float z = f.depth_m[static_cast<std::size_t>(v) * w + u];
@@ -38,6 +42,7 @@ std::vector<float> smooth_depth(const hal::RgbdFrame& f, const DepthSmoothing& s
       float s0 = 0, su = 0, sv = 0, suu = 0, svv = 0, suv = 0, sd = 0, sud = 0, svd = 0;
       for (int dv = std::max(-r, -v); dv <= std::min(r, h - 1 - v); ++dv) {
         const float* row = &f.depth_m[static_cast<std::size_t>(v + dv) * w];
+        const float* inverse_row = &inverse[static_cast<std::size_t>(v + dv) * w];
         const float* srow = &spatial[static_cast<std::size_t>((dv + r) * side + r)];
         const auto fv = static_cast<float>(dv);
         for (int du = std::max(-r, -u); du <= std::min(r, w - 1 - u); ++du) {
@@ -46,7 +51,7 @@ std::vector<float> smooth_depth(const hal::RgbdFrame& f, const DepthSmoothing& s
           if (!(zn > 0.0f) || std::abs(dz) > max_dz) continue;  // another surface (or invalid): not averaged in
           const float wgt = srow[du] * range_weight[static_cast<std::size_t>(std::min(kTable - 1, static_cast<int>(dz * dz * to_index)))];
           const auto fu = static_cast<float>(du);
-          const float d = 1.0f / zn, wu = wgt * fu, wv = wgt * fv;
+          const float d = inverse_row[u + du], wu = wgt * fu, wv = wgt * fv;
           s0 += wgt;
           su += wu;
           sv += wv;
