@@ -42,13 +42,12 @@ struct ReconstructionOptions {
   // little overlap, and retrying from rotated starts only costs time.
   // A new view against the model overlaps it only in part: 20 % of its
   // points near the model is still a good registration.
-  // Colour (coloured GICP) is off by default here, unlike pairwise: no one
-  // weight wins on every drive. Paper's drives, frame to frame / refined
-  // (geometric; colour_weight 0.9; 0.99): lateral 5.8 / 3.2; 2.1 / 1.0;
-  // 0.42 / 0.30 %; circle 0.59 / 0.04; 0.33 / 0.04; 1.5 / 0.09 %; forward
-  // 4.0 / 0.79; 3.0 / 1.35; 1.8 / 1.02 % (colour loop edges between views
-  // metres apart along the view axis pull the refined chain), and at 0.9 one
-  // circle scan did not converge (a fallback). seed_lab_lateral sets 0.99.
+  // Colour (coloured GICP) is off by default here, unlike pairwise: on the
+  // scans' smoothed depth geometry alone meets every drive, and colour does
+  // not help it. Paper's drives, frame to frame / refined (geometric;
+  // colour_weight 0.99): forward 0.22 / 0.07; 0.26 / 0.10 %; lateral
+  // 0.40 / 0.21; 0.33 / 0.21 %; circle 0.10 / 0.013; 0.16 / 0.014 % (model
+  // RMS 3.6 against 5.7 mm). seed_lab_lateral sets 0.99 (CI runs the path).
   RegistrationOptions registration = [] {
     RegistrationOptions r;
     r.fast_search_deg = 0.0;
