@@ -79,10 +79,11 @@ struct RegistrationOptions {
   // both clouds have colours and the target's are not constant; otherwise,
   // or with colour_weight = 0, the method is geometric GICP unchanged.
   // 0 <= colour_weight < 1; colour_gradient_floor > 0. Measured on the
-  // bench's RGB-D pair (14 cm / 8 deg from identity): 0.05 deg / 1.6 mm
-  // against 0.10 deg / 1.9 mm geometric, and faster (colour lets the finest
-  // level use voxel covariances; see gicp.cpp). Lower weights lose that
-  // (0.8: 0.14 deg / 2.7 mm); a lower floor saturates sharp edges sooner.
+  // bench's RGB-D pair (14 cm / 8 deg from identity), raw depth: 0.047 deg /
+  // 1.6 mm against 0.145 deg / 2.9 mm geometric (0.097 / 1.9 with k-nearest
+  // covariances, slower); smoothed depth: 0.009 deg / 0.15 mm against
+  // 0.010 / 0.15 geometric. Lower weights lose the raw-depth gain (0.8:
+  // 0.14 deg / 2.7 mm); a lower floor saturates sharp edges sooner.
   double colour_weight = 0.99;
   double colour_gradient_floor = 100.0;  // 1/m
   // ColorIcp (the paper): keep 1 source point in sampling_step; reject a pair
