@@ -18,6 +18,7 @@
 #include "aimbot/stack/color_gate.hpp"
 #include "aimbot/stack/registration.hpp"
 #include "aimbot/stack/rigid_fit.hpp"
+#include "registration_test_util.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -26,12 +27,9 @@ using aimbot::hal::PointCloud;
 using aimbot::hal::Rgb8;
 namespace st = aimbot::stack;
 
-double rot_err_deg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return Eigen::AngleAxisd((a.inverse() * b).linear()).angle() * 180.0 / M_PI;
-}
-double trans_err_m(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return (a.translation() - b.translation()).norm();
-}
+using aimbot::test::pose;
+using aimbot::test::rot_err_deg;
+using aimbot::test::trans_err_m;
 
 // A room corner (floor + two walls, 2 x 2 m) with a box and a ball on the
 // floor: constrains all six degrees of freedom. Colour varies with position.
@@ -67,12 +65,6 @@ PointCloud corner_scene(double spacing_m, std::uint32_t seed) {
   return c;
 }
 
-Eigen::Isometry3d pose(double roll_deg, double pitch_deg, double yaw_deg, double x, double y, double z) {
-  const double k = M_PI / 180.0;
-  return Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(yaw_deg * k, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(pitch_deg * k, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(roll_deg * k, Eigen::Vector3d::UnitX());
-}
-
 TEST(Registration, FastRecoversKnownPosesFromPerturbedStarts) {
   const PointCloud target = corner_scene(0.01, 1);
   const Eigen::Isometry3d T_true = pose(3, -2, 12, 0.12, -0.08, 0.05);
@@ -83,8 +75,7 @@ TEST(Registration, FastRecoversKnownPosesFromPerturbedStarts) {
   st::RegistrationOptions o;
   o.max_correspondence_m = 0.5;
   const st::PreparedTarget prepared(target, o);
-  for (const auto& init : {Eigen::Isometry3d::Identity(), T_true * pose(4, 4, -8, 0.1, 0.05, -0.05),
-                           T_true * pose(-5, 3, 10, -0.1, 0.1, 0.05)}) {
+  for (const auto& init : aimbot::test::perturbed_starts(T_true)) {
     const auto r = st::register_clouds(source, prepared, init, o);
     EXPECT_TRUE(r.converged) << r.failure;
     EXPECT_LT(rot_err_deg(r.T_target_source, T_true), 0.2) << init.matrix();
