@@ -114,7 +114,7 @@ RegistrationOptions options_for(const Config& c, double voxel_m, double max_corr
   o.max_correspondence_m = max_corr_m;
   if (c.method == RegistrationMethod::ColorIcp) o.max_iterations = 200;
   if (c.wide) o.gicp_start_correspondence_m = max_corr_m;
-  o.knn_fine_covariances = c.knn;
+  if (c.knn) o.knn_fine_max_points_per_cell = 1e9;  // always search
   if (c.geometric) o.colour_weight = 0.0;
   else if (const char* w = std::getenv("AIMBOT_BENCH_COLOUR_WEIGHT"); w && c.method == RegistrationMethod::Fast)
     o.colour_weight = std::atof(w);

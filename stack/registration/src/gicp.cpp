@@ -27,7 +27,7 @@ std::vector<GicpLevel> make_pyramid(const PointCloud& cloud, const RegistrationO
   if (o.colour_weight > 0 && cloud.has_colors()) intensity = intensities(cloud);
   if (!has_texture(intensity)) intensity.clear();  // constant colour: nothing to align
   // k-nearest covariances at the finest level: geometric only, on sparse
-  // clouds or on request (registration.hpp says when they pay).
+  // clouds (registration.hpp says when they pay).
   const bool knn_allowed = knn_fine && intensity.empty();
   for (int l = 0; l < n; ++l) {
     GicpLevel& L = levels[static_cast<std::size_t>(l)];
@@ -44,9 +44,8 @@ std::vector<GicpLevel> make_pyramid(const PointCloud& cloud, const RegistrationO
       // Intensity gradients on a target only (a source needs just its intensities).
       VoxelGaussians g = l == n - 1 ? voxel_gaussians(cloud.points, L.voxel_m, intensity, build_trees)
                                     : voxel_gaussians(levels.back().points, L.voxel_m, levels.back().intensity, build_trees);
-      const bool knn_covariances =
-          knn_allowed && (o.knn_fine_covariances || static_cast<double>(cloud.size()) <
-                                                        o.knn_fine_max_points_per_cell * static_cast<double>(g.points.size()));
+      const bool knn_covariances = knn_allowed && static_cast<double>(cloud.size()) <
+                                                      o.knn_fine_max_points_per_cell * static_cast<double>(g.points.size());
       L.points = std::move(g.points);
       L.covs = std::move(g.covs);
       L.intensity = std::move(g.intensities);

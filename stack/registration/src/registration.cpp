@@ -100,10 +100,9 @@ RegistrationResult register_clouds(const PointCloud& source, const PreparedTarge
   const auto& prep = target.impl();
   AIMBOT_CHECK(prep.options.voxel_m == options.voxel_m && prep.options.fast_levels == options.fast_levels &&
                    prep.options.covariance_neighbours == options.covariance_neighbours &&
-                   prep.options.knn_fine_covariances == options.knn_fine_covariances &&
                    prep.options.knn_fine_max_points_per_cell == options.knn_fine_max_points_per_cell &&
                    (prep.options.colour_weight > 0) == (options.colour_weight > 0),
-               "PreparedTarget built with other voxel_m/fast_levels/covariance_neighbours/knn_fine_*/colour use");
+               "PreparedTarget built with other voxel_m/fast_levels/covariance_neighbours/knn_fine_max_points_per_cell/colour use");
   std::string why;
   if (!valid_options(options, why)) return reject(why, init, t0);
   if (!init.matrix().allFinite()) return reject("non-finite initial guess", Eigen::Isometry3d::Identity(), t0);

@@ -56,12 +56,11 @@ struct RegistrationOptions {
   // 6.4 cm after refinement; the reconstruction's 2 cm scans have 1 point a
   // cell). On dense ones the search only costs time: bunny at 2 mm (5.6 a
   // cell) 0.09 deg / 0.12 mm either way in 17 instead of 26 ms; smoothed
-  // RGB-D at 2 cm (17 a cell) 0.010 vs 0.011 deg. knn_fine_covariances
-  // forces the search (raw noisy depth, geometric: 0.097 vs 0.145 deg).
+  // RGB-D at 2 cm (17 a cell) 0.010 vs 0.011 deg. A huge value forces the
+  // search (raw noisy depth, geometric: 0.097 vs 0.145 deg), 0 turns it off.
   int fast_levels = 0;
   int covariance_neighbours = 8;
   double knn_fine_max_points_per_cell = 3.0;
-  bool knn_fine_covariances = false;
   // Fast: extra starts at the coarsest level (rotations of +-fast_search_deg
   // about the source centroid, each axis), tried only when the plain start
   // fails its checks; the start with the best inlier ratio wins. 0 = off.
@@ -125,7 +124,7 @@ RegistrationResult register_clouds(const PointCloud& source, const PointCloud& t
 // --- added: a target prepared once (downsampled levels, kd-trees,
 // covariances) for registering many sources to one model. Cheap to copy
 // (shared, immutable). The preparation uses options.voxel_m, fast_levels,
-// covariance_neighbours, knn_fine_covariances and whether colour_weight > 0 (colour gradients);
+// covariance_neighbours, knn_fine_max_points_per_cell and whether colour_weight > 0 (colour gradients);
 // register_clouds below must get the same (checked: LogicError otherwise). Only the Fast method gains speed; the
 // other methods use the stored target cloud as register_clouds(cloud) would.
 class PreparedTarget {
