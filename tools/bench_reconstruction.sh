@@ -11,5 +11,5 @@ for s in bench/scenarios/seed_lab_*_methods.yaml; do
   name=$(basename "$s" .yaml)
   "$EXE" run "$s" --out "$OUT/$name" > "$OUT.$name.log" 2>&1 || true
   echo "== $name"
-  grep -E "recon_(estimate|sequential|refined|fast|color_icp|gicp)[a-z_]*_(drift_pct|seconds_per_scan|fallbacks)|recon_seconds_per_scan" "$OUT.$name.log" || cat "$OUT.$name.log"
+  grep -E "recon_(estimate|sequential|refined|fast|color_icp|gicp)[a-z_]*_(drift_pct|per_scan_wall_s|fallbacks)|recon_per_scan_wall_s" "$OUT.$name.log" || cat "$OUT.$name.log"
 done

@@ -45,6 +45,12 @@ std::optional<double> MetricsReport::get(const std::string& name) const {
   return std::nullopt;
 }
 
+bool is_wall_clock_metric(std::string_view name) {
+  constexpr std::string_view suffix = "_wall_s";
+  return name == "real_time_factor" ||
+         (name.size() >= suffix.size() && name.substr(name.size() - suffix.size()) == suffix);
+}
+
 bool is_valid_op(std::string_view op) {
   return op == "<" || op == "<=" || op == ">" || op == ">=" || op == "==" || op == "!=";
 }

@@ -32,6 +32,13 @@ struct MetricsReport {
   std::optional<double> get(const std::string& name) const;
 };
 
+// Wall-clock figures (seconds of the machine's time, or ratios of simulated
+// to wall time) depend on the machine and its load, not on the code under
+// test: they are reported, never judged. By convention their names end in
+// "_wall_s" or are "real_time_factor"; scenario loaders refuse criteria on
+// them (speed is measured as a ratio in one run, in the benchmark label).
+bool is_wall_clock_metric(std::string_view name);
+
 // True for the six supported operators; lets scenario loaders reject a bad
 // op when parsing instead of when evaluating.
 bool is_valid_op(std::string_view op);
