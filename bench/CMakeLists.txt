@@ -41,3 +41,7 @@ set_tests_properties(benchmark.planning PROPERTIES LABELS benchmark)
 add_executable(bench_scan_relations bench_scan_relations.cpp)
 target_link_libraries(bench_scan_relations PRIVATE aimbot_stack_slam aimbot_io aimbot_eval)
 aimbot_warnings(bench_scan_relations)
+
+# Costmaps and global planning (issue 11).
+include(${CMAKE_CURRENT_SOURCE_DIR}/costmap_bench.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/global_planner_bench.cmake)

@@ -168,7 +168,7 @@ std::pair<aimbot::hal::PointCloud, Eigen::Isometry3d> capture(const aimbot::sim:
   aimbot::sim::SimConfig config;
   config.seed = seed;
   aimbot::sim::Simulator s(world, robot, config, aimbot::hal::Pose2{x_m, y_m, yaw_deg * M_PI / 180.0});
-  s.trigger_camera();
+  s.camera().request_capture();
   s.step();
   const auto f = s.camera().take_frame();
   if (smoothed) return {aimbot::stack::rgbd_to_cloud(*f), s.true_T_world_camera_at_last_frame()};

@@ -14,7 +14,7 @@
 
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/sim/simulator.hpp"
-#include "drive_controller.hpp"
+#include "scripted_harness.hpp"
 
 namespace {
 

@@ -7,10 +7,14 @@ add_library(aimbot_eval
   src/slam_benchmark.cpp
   src/map_metrics.cpp
   src/model_metrics.cpp
+  src/localization_metrics.cpp
+  src/surface_visibility.cpp
+  src/navigation_metrics.cpp
+  src/plan_coverage.cpp
 )
 target_include_directories(aimbot_eval PUBLIC include)
 target_link_libraries(aimbot_eval
-  PUBLIC aimbot_io aimbot_stack_registration
+  PUBLIC aimbot_io
   PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS}
 )
 aimbot_warnings(aimbot_eval)

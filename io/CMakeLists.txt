@@ -1,6 +1,7 @@
 # io: file formats at the edge (ROS map_server maps, TUM trajectories).
 add_library(aimbot_io
   src/atomic_file.cpp
+  src/checked_yaml.cpp
   src/map_io.cpp
   src/tum.cpp
   src/carmen_log.cpp

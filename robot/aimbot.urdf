@@ -2,8 +2,13 @@
 <!-- AIMBot: differential-drive base with a SICK LMS100 and an ASUS Xtion on a
      pan-tilt unit. Frames as on the original robot (REP-105):
      base_footprint -> base_link -> {laser, ptu -> ptu_attachment -> camera_link}.
-     Encoder resolution and noise live in the simulator/robot config, not here. -->
+     Sensor noise is a simulator setting, not a robot fact. -->
 <robot name="aimbot">
+  <!-- Facts URDF has no element for, read by hal/robot_description: the wheel
+       encoders' counts per revolution and the base's hard limits (the
+       drivers and the simulator enforce them; the controller plans within). -->
+  <aimbot_base encoder_counts_per_rev="4000" max_linear_mps="0.6" max_angular_radps="1.2"
+               max_linear_accel_mps2="1.0" max_angular_accel_radps2="3.0"/>
   <link name="base_footprint"/>
   <link name="base_link">
     <!-- Collision envelope used by the simulator: a cylinder around the whole

@@ -4,7 +4,7 @@ world: ../worlds/apartment.sdf
 seed: 1
 duration_s: 400
 start: {x_m: 1.0, y_m: 4.75, yaw_deg: 0}
-drive:
+scripted_drive:
   speed_mps: 0.4
   reach_radius_m: 0.08
   waypoints: [[2.5, 4.75], [2.5, 6.3], [3.2, 7.6], [2.5, 6.3], [2.5, 4.75], [3.5, 4.75], [3.5, 3.3], [4.0, 2.2],
@@ -12,7 +12,8 @@ drive:
               [10.0, 6.3], [10.0, 4.75], [6.5, 4.75], [6.5, 6.4], [6.5, 7.4], [6.5, 6.4], [6.5, 4.75], [1.0, 4.75]]
 sensors:
   camera: {enabled: false}
-slam: {enabled: true}
+stack:
+  localization: {mode: slam}
 criteria:
   - {metric: drive_completed, op: "==", threshold: 1}
   - {metric: collisions, op: "==", threshold: 0}

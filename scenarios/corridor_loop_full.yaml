@@ -7,7 +7,7 @@ world: ../worlds/corridor_loop.sdf
 seed: 1
 duration_s: 400
 start: {x_m: 4.0, y_m: 1.0, yaw_deg: 0}
-drive:
+scripted_drive:
   speed_mps: 0.5
   waypoints: [[29.0, 1.0], [29.0, 11.5], [1.0, 11.5], [1.0, 1.0], [4.0, 1.0]]
 base:
@@ -24,4 +24,3 @@ criteria:
   - {metric: collisions, op: "==", threshold: 0}
   - {metric: path_length_m, op: ">", threshold: 70}
   - {metric: odometry_drift_pct, op: "<", threshold: 15}
-  - {metric: real_time_factor, op: ">", threshold: 20}

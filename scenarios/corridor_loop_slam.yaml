@@ -6,7 +6,7 @@ world: ../worlds/corridor_loop.sdf
 seed: 1
 duration_s: 400
 start: {x_m: 4.0, y_m: 1.0, yaw_deg: 0}
-drive:
+scripted_drive:
   speed_mps: 0.5
   waypoints: [[29.0, 1.0], [29.0, 11.5], [1.0, 11.5], [1.0, 1.0], [6.0, 1.0]]
 base:
@@ -14,7 +14,8 @@ base:
   right_wheel_radius_scale: 1.002
 sensors:
   camera: {enabled: false}
-slam: {enabled: true}
+stack:
+  localization: {mode: slam}
 criteria:
   - {metric: drive_completed, op: "==", threshold: 1}
   - {metric: slam_ate_se2_m, op: "<=", threshold: 0.05}

@@ -4,7 +4,7 @@ world: ../worlds/island.sdf
 seed: 1
 duration_s: 200
 start: {x_m: 1.5, y_m: 1.5, yaw_deg: 0}
-drive:
+scripted_drive:
   speed_mps: 0.4
   waypoints: [[8.5, 1.5], [8.5, 6.5], [1.5, 6.5], [1.5, 1.5]]
 obstacles:

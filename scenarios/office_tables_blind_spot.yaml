@@ -8,7 +8,7 @@ world: ../worlds/office_tables.sdf
 seed: 1
 duration_s: 30
 start: {x_m: 7.5, y_m: 3.5, yaw_deg: -90}
-drive:
+scripted_drive:
   speed_mps: 0.3
   waypoints: [[7.5, 1.75]]
 criteria:

@@ -9,7 +9,7 @@ world: ../worlds/office_tables.sdf
 seed: 1
 duration_s: 1
 start: {x_m: 0.85, y_m: 0.7, yaw_deg: 0}
-drive: {}
+scripted_drive: {}
 sensors:
   camera: {enabled: false}
 plan:

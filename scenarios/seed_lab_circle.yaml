@@ -7,7 +7,7 @@ world: ../worlds/seed_lab.sdf
 seed: 1
 duration_s: 200
 start: {x_m: 4.0, y_m: 1.5, yaw_deg: 0}
-drive:
+scripted_drive:
   speed_mps: 0.25
   loops: 2
   reach_radius_m: 0.15

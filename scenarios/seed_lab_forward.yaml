@@ -6,7 +6,7 @@ world: ../worlds/seed_lab.sdf
 seed: 1
 duration_s: 60
 start: {x_m: 4.5, y_m: 3.0, yaw_deg: 0}
-drive:
+scripted_drive:
   speed_mps: 0.15
   waypoints: [[6.05, 3.0]]
   reach_radius_m: 0.02

@@ -7,7 +7,7 @@ world: ../worlds/seed_lab.sdf
 seed: 1
 duration_s: 60
 start: {x_m: 1.4, y_m: 3.4, yaw_deg: 0}
-drive:
+scripted_drive:
   speed_mps: 0.2
   waypoints: [[5.3, 3.4]]
 sensors:

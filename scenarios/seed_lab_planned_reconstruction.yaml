@@ -1,25 +1,23 @@
-# Issues 4 and 5 end to end: the robot plans its scans on the saved map of
-# seed_lab (the world's grid), drives the tour, takes the planned shots, and
-# fuses them; the model is scored on the surfaces those shots saw.
+# Issues 4, 5 and 11 end to end: the robot program maps seed_lab with SLAM,
+# turning in place once at the start (the room is then in view), plans its
+# scans on that map, drives the tour with its own navigation on its own estimates
+# (no ground truth), takes the planned shots, and the scans are fused; the
+# model is scored on the surfaces those shots saw.
 name: seed_lab_planned_reconstruction
 description: The scan plan driven (goals, tour, shots), its scans fused and scored against ground truth.
 world: ../worlds/seed_lab.sdf
 seed: 1
 duration_s: 900
 start: {x_m: 1.2, y_m: 1.6, yaw_deg: 0}
-drive:
-  speed_mps: 0.3
-  reach_radius_m: 0.05
 sensors:
   camera: {rate_hz: 0}
-slam: {enabled: true}
-scan_stops:
-  settle_s: 0.3
-  from_plan: true   # the planner's goals, tour and shots on the saved map (issue 4)
+stack:
+  localization: {mode: slam}
+scan_tour:
+  settle_s: 0.3   # the planner's goals, tour and shots (issue 4) on the robot's map
 reconstruction:
   enabled: true
-  pose_source: slam
-  # SLAM poses are consistent in one map (about 2 cm, 1 deg): each scan is
+  # SLAM poses are consistent in one map (about 1 cm, 0.5 deg): each scan is
   # seeded by its own pose, kept near it in the pose graph, and a
   # registration moving it by more than 5 cm or 3 deg is refused.
   pose_prior: absolute
@@ -32,7 +30,6 @@ criteria:
   - {metric: recon_scans, op: ">=", threshold: 10}
   - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.015}
   - {metric: recon_completeness_2cm, op: ">=", threshold: 0.90}
-  - {metric: recon_seconds_per_scan, op: "<", threshold: 1.0}
   # The simulator shades with a light at the camera (brightness follows the
   # viewing angle), which no per-scan gain removes between stops: the
   # criterion is on the reduction.

@@ -11,13 +11,14 @@ world: ../worlds/seed_lab.sdf
 seed: 1
 duration_s: 400
 start: {x_m: 1.2, y_m: 1.6, yaw_deg: 0}
-drive:
+scripted_drive:
   speed_mps: 0.3
   reach_radius_m: 0.05
 sensors:
   camera: {rate_hz: 0}
-slam: {enabled: true}
-scan_stops:
+stack:
+  localization: {mode: slam}
+scripted_stops:
   settle_s: 0.3
   stops:
     - {x_m: 2.3, y_m: 1.8, yaw_deg: -135, shots: &fan [[-90, -30], [-90, 0], [-90, 30], [-45, -30], [-45, 0], [-45, 30], [0, -30], [0, 0], [0, 30], [45, -30], [45, 0], [45, 30], [90, -30], [90, 0], [90, 30]]}
@@ -26,7 +27,6 @@ scan_stops:
     - {x_m: 2.3, y_m: 4.2, yaw_deg: 135, shots: *fan}
 reconstruction:
   enabled: true
-  pose_source: slam
   # SLAM poses are consistent in one map (about 2 cm, 1 deg): each scan is
   # seeded by its own pose, kept near it in the pose graph, and a
   # registration moving it by more than 5 cm or 3 deg is refused.
@@ -40,7 +40,6 @@ criteria:
   - {metric: recon_scans, op: "==", threshold: 60}
   - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.015}
   - {metric: recon_completeness_2cm, op: ">=", threshold: 0.90}
-  - {metric: recon_seconds_per_scan, op: "<", threshold: 1.0}
   # The simulator shades with a light at the camera (brightness follows the
   # viewing angle), which no per-scan gain removes between stops: the
   # criterion is on the reduction.

@@ -6,7 +6,7 @@ world: ../worlds/seed_lab.sdf
 seed: 1
 duration_s: 120
 start: {x_m: 1.2, y_m: 1.6, yaw_deg: 0}
-drive:
+scripted_drive:
   speed_mps: 0.4
   waypoints: [[6.0, 1.6], [6.0, 4.5], [1.2, 4.5], [1.2, 1.6]]
 sensors:

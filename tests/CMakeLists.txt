@@ -31,10 +31,10 @@ target_link_libraries(test_tools PRIVATE aimbot_tools)
 target_compile_definitions(test_tools PRIVATE AIMBOT_EXE="$<TARGET_FILE:aimbot>")
 add_dependencies(test_tools aimbot)
 
-# Layering: stack/ never includes sim/ headers nor links aimbot_sim.
-add_test(NAME layering.stack_does_not_use_sim
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBINARY_DIR=${CMAKE_BINARY_DIR}
-          -P ${CMAKE_SOURCE_DIR}/tests/check_layering.cmake)
+# Layering (check_layering.cmake): stack never uses sim or eval, the HAL core
+# never io, eval never the stack.
+add_test(NAME layering.rules_hold
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/tests/check_layering.cmake)
 
 # Every shipped scenario is a test: `aimbot run` must exit 0.
 file(GLOB AIMBOT_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
@@ -45,11 +45,20 @@ foreach(scenario ${AIMBOT_SCENARIOS})
   set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 900 LABELS scenario)
 endforeach()
 
-# The layering check itself must fail on a stack file that includes sim/.
-add_test(NAME layering.check_catches_a_violation
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/tests/fixtures/layering_bad -DBINARY_DIR=${CMAKE_BINARY_DIR}/no_such_dir
-          -P ${CMAKE_SOURCE_DIR}/tests/check_layering.cmake)
-set_tests_properties(layering.check_catches_a_violation PROPERTIES WILL_FAIL TRUE)
+# The check itself must fail on each rule's fixture (one violation each),
+# for that rule's reason.
+set(rule_stack "stack never uses sim or eval")
+set(rule_hal "hal core depends on nothing of ours")
+set(rule_eval "eval never uses stack")
+foreach(case "stack_sim|${rule_stack}" "stack_eval|${rule_stack}" "stack_links_sim|${rule_stack}" "hal_io|${rule_hal}" "eval_stack|${rule_eval}")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 fixture)
+  list(GET parts 1 rule)
+  add_test(NAME layering.catches_${fixture}
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/tests/fixtures/layering_${fixture}
+            -P ${CMAKE_SOURCE_DIR}/tests/check_layering.cmake)
+  set_tests_properties(layering.catches_${fixture} PROPERTIES PASS_REGULAR_EXPRESSION "layering violated:.*${rule}")
+endforeach()
 
 aimbot_test(test_scan_matcher test_scan_matcher.cpp)
 target_link_libraries(test_scan_matcher PRIVATE aimbot_stack_scan_matching aimbot_sim)
@@ -99,3 +108,16 @@ add_dependencies(test_planning aimbot)
 
 aimbot_test(test_scan_graph test_scan_graph.cpp)
 target_link_libraries(test_scan_graph PRIVATE aimbot_stack_slam aimbot_sim)
+
+# Costmaps (issue 11): layers, inflation, the depth-camera layer.
+include(${CMAKE_CURRENT_SOURCE_DIR}/costmap_tests.cmake)
+# Global planning (issue 11): OMPL and the grid A* baseline.
+include(${CMAKE_CURRENT_SOURCE_DIR}/global_planner_tests.cmake)
+
+# Navigation (issue 11): controller, recoveries and navigator on drawn costmaps.
+aimbot_test(test_navigation test_navigation.cpp)
+target_link_libraries(test_navigation PRIVATE aimbot_stack_navigation)
+
+# The robot program (issue 11) on the sim backend and on the replay backend.
+aimbot_test(test_robot_program test_robot_program.cpp)
+target_link_libraries(test_robot_program PRIVATE aimbot_stack_robot aimbot_hal_replay aimbot_sim aimbot_eval aimbot_tools)

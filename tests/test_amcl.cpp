@@ -20,7 +20,7 @@
 #include "aimbot/stack/likelihood_field.hpp"
 #include "aimbot/stack/particle_rng.hpp"
 #include "aimbot/stack/wheel_odometry.hpp"
-#include "drive_controller.hpp"
+#include "scripted_harness.hpp"
 
 namespace aimbot {
 namespace {
@@ -161,7 +161,7 @@ Leg drive(stack::Amcl& amcl, const Start& start, const hal::Pose2& T_odom_start 
   sim::SimConfig config;  // seed 1
   config.camera.enabled = false;
   sim::Simulator s(a.world, a.robot, config, start.pose);
-  stack::WheelOdometry odometry({a.robot.wheel_radius_m, a.robot.track_m, config.drive.encoder_counts_per_rev});
+  stack::WheelOdometry odometry({a.robot.wheel_radius_m, a.robot.track_m, a.robot.encoder_counts_per_rev});
   odometry.update(s.drive_base().ticks());
   Leg leg;
   leg.T_odom_end = T_odom_start;

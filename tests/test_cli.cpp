@@ -19,8 +19,8 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
   const std::string dir = aimbot::test::temp_dir("cli");
   aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
   expect_one_line_error(run("run " + dir + "/nothere.yaml --out " + dir + "/o", dir), {"nothere.yaml", "not found"});
-  aimbot::test::write_file(dir + "/typo.yaml", "world: room.sdf\nstart: {x_m: 1, y_m: 1}\ndrive: {sped_mps: 1}\n");
-  expect_one_line_error(run("run " + dir + "/typo.yaml --out " + dir + "/o", dir), {"typo.yaml", "drive.sped_mps", "unknown key"});
+  aimbot::test::write_file(dir + "/typo.yaml", "world: room.sdf\nstart: {x_m: 1, y_m: 1}\nscripted_drive: {sped_mps: 1}\n");
+  expect_one_line_error(run("run " + dir + "/typo.yaml --out " + dir + "/o", dir), {"typo.yaml", "scripted_drive.sped_mps", "unknown key"});
   aimbot::test::write_file(dir + "/noworld.yaml", "world: gone.sdf\nstart: {x_m: 1, y_m: 1}\n");
   expect_one_line_error(run("run " + dir + "/noworld.yaml --out " + dir + "/o", dir), {"gone.sdf"});
   aimbot::test::write_file(dir + "/bad.sdf", "<sdf version='1.8'><world name='w'><model name='m'><link name='l'>"
@@ -45,7 +45,7 @@ TEST(Cli, SlamCommandsRejectBadLogsAndRelations) {
   expect_one_line_error(run("slam " + dir + "/bad.clf --out " + dir + "/o --front-end magic", dir), {"--front-end"});
 }
 
-TEST(Cli, ScanStopsAndReconstructionKeysAreChecked) {
+TEST(Cli, TaskStackAndReconstructionKeysAreChecked) {
   const std::string dir = aimbot::test::temp_dir("scan_keys");
   aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
   const std::string head = "world: room.sdf\nstart: {x_m: 2, y_m: 2}\n";
@@ -53,12 +53,21 @@ TEST(Cli, ScanStopsAndReconstructionKeysAreChecked) {
     aimbot::test::write_file(dir + "/" + name, head + body);
     expect_one_line_error(run("run " + dir + "/" + name + " --out " + dir + "/o", dir), needles);
   };
-  check("no_stops.yaml", "scan_stops: {stops: []}\n", {"no_stops.yaml", "scan_stops.stops", "at least one stop"});
-  check("both.yaml", "scan_stops: {from_plan: true, stops: [{x_m: 1, y_m: 1, shots: [[0, 0]]}]}\n", {"both.yaml", "not both"});
-  check("no_shots.yaml", "scan_stops: {stops: [{x_m: 1, y_m: 1}]}\n", {"no_shots.yaml", "shots"});
-  check("pan.yaml", "scan_stops: {stops: [{x_m: 1, y_m: 1, shots: [[200, 0]]}]}\n", {"pan.yaml", "pan"});
-  check("gps.yaml", "reconstruction: {enabled: true, pose_source: gps}\n", {"gps.yaml", "reconstruction.pose_source"});
-  check("slam.yaml", "reconstruction: {enabled: true, pose_source: slam}\n", {"slam.yaml", "slam.enabled"});
+  check("no_stops.yaml", "scripted_stops: {stops: []}\n", {"no_stops.yaml", "scripted_stops.stops", "at least one stop"});
+  check("both.yaml", "scan_tour: {}\ngoals: {count: 3}\n", {"both.yaml", "one of"});
+  check("no_shots.yaml", "scripted_stops: {stops: [{x_m: 1, y_m: 1}]}\n", {"no_shots.yaml", "shots"});
+  check("pan.yaml", "scripted_stops: {stops: [{x_m: 1, y_m: 1, shots: [[200, 0]]}]}\n", {"pan.yaml", "pan"});
+  check("gps.yaml", "reconstruction: {enabled: true, pose_source: slam}\n", {"gps.yaml", "reconstruction.pose_source", "unknown key"});
+  check("mode.yaml", "stack: {localization: {mode: gps}}\n", {"mode.yaml", "stack.localization.mode", "gps", "odometry, slam, amcl"});
+  check("feed.yaml", "stack: {localization: {feed: magic}}\n", {"feed.yaml", "stack.localization.feed"});
+  check("planner.yaml", "stack: {navigation: {planner: {kind: dijkstra}}}\n", {"planner.yaml", "stack.navigation.planner.kind"});
+  check("chain.yaml", "stack: {navigation: {recovery: {chain: [rotate, dance]}}}\n", {"chain.yaml", "stack.navigation.recovery.chain", "dance"});
+  check("inflate.yaml", "stack: {costmap: {inflation: {inscribed_radius_m: 2, inflation_radius_m: 1}}}\n",
+        {"inflate.yaml", "stack.costmap.inflation.inscribed_radius_m"});
+  check("ctl.yaml", "stack: {navigation: {controller: {max_linear_mps: -1}}}\n", {"ctl.yaml", "stack.navigation.controller.max_linear_mps"});
+  check("goals.yaml", "goals: {count: 0}\n", {"goals.yaml", "goals.count"});
+  check("wall.yaml", "criteria:\n  - {metric: run_wall_s, op: '<', threshold: 5}\n", {"wall.yaml", "criteria[0].metric", "wall-clock"});
+  check("key.yaml", "[a, b]: 1\n", {"key.yaml", "a key must be a plain name"});
   check("target.yaml", "reconstruction: {target: everything}\n", {"target.yaml", "reconstruction.target"});
   check("method.yaml", "reconstruction: {method: icp}\n", {"method.yaml", "reconstruction.method", "icp"});
   check("typo.yaml", "reconstruction: {refine: true, colour_corection: false}\n", {"typo.yaml", "reconstruction.colour_corection", "unknown key"});

@@ -57,7 +57,7 @@ TEST(ColourReconstruction, ColourSeesTheSlideAlongAFlatWallTheOdometryGetsWrong)
     scans[static_cast<std::size_t>(k)].T_world_camera_estimate = Isometry3d(Eigen::Translation3d(k * kOdometryStep, 0, 0));
   }
   aimbot::stack::ReconstructionOptions o;
-  o.target = "previous";
+  o.target = aimbot::stack::RegistrationTarget::kPrevious;
   o.refine = false;
   o.cluster_filter = false;
   o.colour_correction = false;

@@ -113,6 +113,7 @@ TEST(Physics, AWalkingObstacleThatRunsIntoTheRobotCountsACollisionAndIsSeen) {
   MovingObstacle person;
   person.waypoints_m = {Eigen::Vector2d(5.0, 7.0), Eigen::Vector2d(5.0, 1.0)};
   person.speed_mps = 0.5;
+  person.yields = false;  // a machine: it does not wait for the robot
   SimConfig cfg = ideal();
   cfg.lidar.noise_std_m = 0.0;
   cfg.lidar.dropout_prob = 0.0;
@@ -125,6 +126,39 @@ TEST(Physics, AWalkingObstacleThatRunsIntoTheRobotCountsACollisionAndIsSeen) {
   EXPECT_NEAR(scan->ranges_m[centre], 7.0 - 0.25 - 4.2, 0.01);
   for (int i = 0; i < 5000; ++i) s.step();  // 10 s: it walks into the robot
   EXPECT_GE(s.collisions(), 1);
+}
+
+TEST(Physics, APersonWaitsForAStandingRobotAndWalksOnWhenItLeaves) {
+  const Fixture f = make();
+  MovingObstacle person;
+  person.waypoints_m = {Eigen::Vector2d(5.0, 7.0), Eigen::Vector2d(5.0, 1.0)};
+  person.speed_mps = 0.5;  // yields by default
+  person.yield_patience_s = 100.0;
+  Simulator s(f.world, f.robot, ideal(), hal::Pose2{5.0, 4.0, 0.0}, {person});
+  for (int i = 0; i < 5000; ++i) s.step();  // 10 s in its path
+  EXPECT_EQ(s.collisions(), 0);
+  const double waiting_y = s.obstacle_positions()[0].y();
+  EXPECT_GT(waiting_y, 4.0 + 0.3 + 0.25) << "it stopped short of the robot";
+  // The robot drives out of the way (+x); the person walks on past y = 4.
+  double lowest_y = waiting_y;
+  for (int i = 0; i < 3000; ++i) {
+    s.drive_base().command({s.true_pose().x_m < 6.5 ? 0.4 : 0.0, 0.0});
+    s.step();
+    lowest_y = std::min(lowest_y, s.obstacle_positions()[0].y());
+  }
+  EXPECT_EQ(s.collisions(), 0);
+  EXPECT_LT(lowest_y, 3.0) << "it walked on";
+  // With the default patience it turns back instead of waiting for ever.
+  MovingObstacle impatient = person;
+  impatient.yield_patience_s = 3.0;
+  Simulator t(f.world, f.robot, ideal(), hal::Pose2{5.0, 4.0, 0.0}, {impatient});
+  double highest_y = 0.0;
+  for (int i = 0; i < 5000; ++i) {
+    t.step();
+    if (t.time() > 6.0) highest_y = std::max(highest_y, t.obstacle_positions()[0].y());
+  }
+  EXPECT_EQ(t.collisions(), 0);
+  EXPECT_GT(highest_y, 6.0) << "it walked back north";
 }
 
 TEST(Simulator, InterfacesHandTheStackEveryRole) {

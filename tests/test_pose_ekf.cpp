@@ -18,7 +18,7 @@
 #include "aimbot/stack/pose_ekf.hpp"
 #include "aimbot/stack/scan_matcher.hpp"
 #include "aimbot/stack/wheel_odometry.hpp"
-#include "drive_controller.hpp"
+#include "scripted_harness.hpp"
 
 namespace aimbot::stack {
 namespace {

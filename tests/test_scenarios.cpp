@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "aimbot/eval/metrics_report.hpp"
 #include "aimbot/hal/error.hpp"
 #include "run_scenario.hpp"
 #include "scenario.hpp"
@@ -25,7 +26,7 @@ std::string small_scenario(const std::string& dir, const std::string& extra = ""
   test::write_file(dir + "/room.sdf", test::sdf_world(test::room_models()));
   return test::write_file(dir + "/s.yaml",
       "name: tiny\nworld: room.sdf\nseed: 7\nduration_s: 12\nstart: {x_m: 2, y_m: 2, yaw_deg: 0}\n"
-      "drive:\n  speed_mps: 0.5\n  waypoints: [[5, 2], [5, 5]]\n" +
+      "scripted_drive:\n  speed_mps: 0.5\n  waypoints: [[5, 2], [5, 5]]\n" +
       extra + "criteria:\n  - {metric: collisions, op: '==', threshold: 0}\n" +
       "sensors:\n  camera: {rate_hz: 1, width_px: 160, height_px: 120}\n" + sensors_extra);
 }
@@ -83,8 +84,8 @@ TEST(Scenario, OutOfRangeAndMalformedValuesNameTheKey) {
            {"", "  imu: {magnetic_zones: [{x_min_m: 1}]}\n", "sensors.imu.magnetic_zones[0].x_max_m"},
            {"physics_rate_hz: fast\n", "", "physics_rate_hz"},
            {"obstacles:\n  - {radius_m: 0.2}\n", "", "obstacles[0].waypoints"},
-           {"reconstruction: {enabled: true, depth_smoothing_px: 40}\n", "", "reconstruction.depth_smoothing_px"},
-           {"reconstruction: {depth_smoothing_sigma_k: -1}\n", "", "reconstruction.depth_smoothing_sigma_k"},
+           {"stack: {scans: {depth_smoothing_px: 40}}\n", "", "stack.scans.depth_smoothing_px"},
+           {"stack: {scans: {depth_smoothing_sigma_k: -1}}\n", "", "stack.scans.depth_smoothing_sigma_k"},
        }) {
     const std::string msg = input_error_of([&] { load_scenario(small_scenario(dir, c.extra, c.sensors_extra)); });
     EXPECT_NE(msg.find(c.needle), std::string::npos) << c.extra << " -> '" << msg << "'";
@@ -93,6 +94,21 @@ TEST(Scenario, OutOfRangeAndMalformedValuesNameTheKey) {
   EXPECT_NE(input_error_of([&] { load_scenario(dir + "/bad.yaml"); }).find("bad.yaml: line"), std::string::npos);
   test::write_file(dir + "/op.yaml", "world: room.sdf\nstart: {x_m: 1, y_m: 1}\ncriteria:\n  - {metric: a, op: '~', threshold: 1}\n");
   EXPECT_NE(input_error_of([&] { load_scenario(dir + "/op.yaml"); }).find("criteria[0].op"), std::string::npos);
+}
+
+// A wall-clock time depends on the machine's load, not on the code: it is
+// reported in metrics.json but can never decide whether a run passes.
+TEST(Scenario, WallClockFiguresAreRefusedAsCriteria) {
+  const std::string dir = test::temp_dir("s");
+  for (const char* metric : {"recon_per_scan_wall_s", "run_wall_s", "real_time_factor"}) {
+    test::write_file(dir + "/wall.yaml", std::string("world: room.sdf\nstart: {x_m: 1, y_m: 1}\ncriteria:\n  - {metric: ") + metric +
+                                             ", op: '<', threshold: 1}\n");
+    const std::string msg = input_error_of([&] { load_scenario(dir + "/wall.yaml"); });
+    EXPECT_NE(msg.find("criteria[0].metric"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("wall-clock"), std::string::npos) << msg;
+  }
+  EXPECT_FALSE(eval::is_wall_clock_metric("collisions"));
+  EXPECT_FALSE(eval::is_wall_clock_metric("sim_time_s"));
 }
 
 TEST(Scenario, ShippedScenariosLoad) {

@@ -1,6 +1,9 @@
 // Worlds: the shipped ones load and export sane ground truth; malformed SDF,
 // URDF, meshes and textures give one-line InputErrors naming file and element.
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -17,7 +20,7 @@ const std::string kWorlds = std::string(AIMBOT_SOURCE_DIR) + "/worlds/";
 
 // Runs f, expects an InputError whose one-line message contains every needle.
 template <typename F>
-void expect_input_error(F f, std::initializer_list<std::string> needles) {
+void expect_input_error(F f, const std::vector<std::string>& needles) {
   try {
     f();
     FAIL() << "no InputError";
@@ -118,6 +121,35 @@ TEST(RobotDescription, ShippedUrdfHasTheOriginalRobotsGeometry) {
   EXPECT_NEAR((r.T_base_camera(M_PI / 2, 0).linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitY()).norm(), 0, 1e-6);
   // Positive tilt looks down (REP-103 pitch).
   EXPECT_LT((r.T_base_camera(0, 0.5).linear() * Eigen::Vector3d::UnitZ()).z(), -0.4);
+  // Robot facts from <aimbot_base>, not simulator settings.
+  EXPECT_EQ(r.encoder_counts_per_rev, 4000);
+  EXPECT_DOUBLE_EQ(r.limits.max_linear_mps, 0.6);
+  EXPECT_DOUBLE_EQ(r.limits.max_angular_accel_radps2, 3.0);
+}
+
+TEST(RobotDescription, ValuesOutOfRangeAndMissingBaseFactsNameTheElement) {
+  const std::string dir = test::temp_dir("urdf_range");
+  std::ifstream in(std::string(AIMBOT_SOURCE_DIR) + "/robot/aimbot.urdf");
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  struct Case { std::string from, to; std::vector<std::string> needles; };
+  for (const Case& c : std::vector<Case>{
+           {"<cylinder radius=\"0.15\"", "<cylinder radius=\"1e308\"", {"left_wheel", "radius"}},
+           {"xyz=\"0.20 0 0.15\"", "xyz=\"-1e308 0 0.15\"", {"laser_joint"}},
+           {"encoder_counts_per_rev=\"4000\"", "encoder_counts_per_rev=\"0\"", {"aimbot_base encoder_counts_per_rev"}},
+           {"max_linear_mps=\"0.6\"", "max_linear_mps=\"fast\"", {"aimbot_base max_linear_mps"}},
+           {"<aimbot_base", "<other_base", {"aimbot_base", "missing"}},
+       }) {
+    std::string text = good;
+    const auto at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    text.replace(at, c.from.size(), c.to);
+    const std::string path = test::write_file(dir + "/r.urdf", text);
+    expect_input_error([&] { hal::load_robot_description(path); }, [&] {
+      std::vector<std::string> n = c.needles;
+      n.push_back("r.urdf");
+      return n;
+    }());
+  }
 }
 
 TEST(RobotDescription, BadUrdfNamesFileAndJoint) {

@@ -1,16 +1,19 @@
 # The `aimbot` command. Its pieces are a library so tests can drive them.
 add_library(aimbot_tools
-  src/checked_yaml.cpp
   src/scenario.cpp
   src/run_scenario.cpp
+  src/backend_factory.cpp
   src/frame_io.cpp
   src/commands.cpp
   src/slam_eval_command.cpp
   src/slam_command.cpp
   src/compare_pose_command.cpp
-  src/reconstruction_config.cpp
   src/reconstruct_command.cpp
   src/scan_session.cpp
+  src/scripted_harness.cpp
+  src/observer.cpp
+  src/goal_harness.cpp
+  src/run_outputs.cpp
   src/plan_command.cpp
   src/plan_scenario.cpp
   src/register_command.cpp
@@ -18,7 +21,7 @@ add_library(aimbot_tools
 target_include_directories(aimbot_tools PUBLIC src)
 target_compile_definitions(aimbot_tools PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(aimbot_tools
-  PUBLIC aimbot_sim aimbot_eval aimbot_io aimbot_stack_odometry aimbot_stack_pipeline aimbot_stack_localization aimbot_stack_reconstruction aimbot_hal_replay aimbot_stack_planning aimbot_stack_registration yaml-cpp
+  PUBLIC aimbot_sim aimbot_eval aimbot_io aimbot_stack_odometry aimbot_stack_pipeline aimbot_stack_localization aimbot_stack_reconstruction aimbot_hal_replay aimbot_stack_planning aimbot_stack_registration aimbot_stack_robot
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 aimbot_warnings(aimbot_tools)
 

@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "aimbot/stack/kdtree.hpp"
+#include "point_index.hpp"
 
 namespace aimbot::eval {
 namespace {
@@ -42,12 +42,12 @@ ModelMetrics evaluate_model(const std::vector<Eigen::Vector3f>& model, const std
   }
   // Accuracy: model -> truth (the truth index holds every truth sample, seen
   // or not: a model point on an unseen surface is still on the surface).
-  const stack::KdTree truth_index(truth);
+  const detail::PointIndex truth_index(truth);
   std::vector<double> d(model.size());
   double sum = 0, sum_sq = 0;
   std::size_t within[3] = {0, 0, 0};
   for (std::size_t i = 0; i < model.size(); ++i) {
-    const int j = truth_index.nearest(model[i], static_cast<float>(cap_m));
+    const long j = truth_index.nearest(model[i], static_cast<float>(cap_m));
     double dist = cap_m;
     if (j >= 0) {
       const Eigen::Vector3f delta = model[i] - truth[static_cast<std::size_t>(j)];
@@ -63,7 +63,7 @@ ModelMetrics evaluate_model(const std::vector<Eigen::Vector3f>& model, const std
   m.accuracy_rms_m = std::sqrt(sum_sq / static_cast<double>(model.size()));
   m.accuracy_median_m = median(std::move(d));
   // Completeness / recall: counted truth -> model.
-  const stack::KdTree model_index(model);
+  const detail::PointIndex model_index(model);
   std::size_t covered[3] = {0, 0, 0};
   for (const auto& q : counted) {
     float d2 = 0;

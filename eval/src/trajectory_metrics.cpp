@@ -240,4 +240,21 @@ DriftResult drift_percent(const MatchedTrajectories& m) {
   return d;
 }
 
+PositionErrors position_errors(const MatchedTrajectories& m) {
+  PositionErrors e;
+  if (m.reference.empty()) {
+    e.rmse_m = e.max_m = e.final_m = std::numeric_limits<double>::quiet_NaN();
+    return e;
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < m.reference.size(); ++i) {
+    const double d = (m.estimate[i].T.translation() - m.reference[i].T.translation()).head<2>().norm();
+    sum += d * d;
+    e.max_m = std::max(e.max_m, d);
+    e.final_m = d;
+  }
+  e.rmse_m = std::sqrt(sum / static_cast<double>(m.reference.size()));
+  return e;
+}
+
 }  // namespace aimbot::eval

@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -36,6 +38,39 @@ const urdf::Cylinder* first_cylinder(const urdf::ModelInterface& model, const st
   return static_cast<const urdf::Cylinder*>(link->collision->geometry.get());
 }
 
+// A value the robot could have: finite and within [min, max].
+double in_range(const std::string& file, const std::string& where, double v, double min, double max) {
+  if (!(v >= min && v <= max))
+    throw input_error(file, where, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + std::to_string(v));
+  return v;
+}
+
+void check_transform(const std::string& file, const std::string& where, const Eigen::Isometry3d& T) {
+  for (int i = 0; i < 3; ++i) in_range(file, where + " origin", T.translation()[i], -100.0, 100.0);
+  if (!T.linear().allFinite()) throw input_error(file, where, "rotation is not finite");
+}
+
+// <aimbot_base .../>: robot facts URDF has no element for. urdfdom ignores
+// unknown elements, so this reads the file's XML again for it.
+void read_base_facts(const std::string& file, const std::string& text, RobotDescription& d) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) throw input_error(file, "", "not valid XML");
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  const tinyxml2::XMLElement* base = robot ? robot->FirstChildElement("aimbot_base") : nullptr;
+  if (!base) throw input_error(file, "aimbot_base", "missing (encoder resolution and base limits)");
+  auto number = [&](const char* name, double min, double max) {
+    double v = 0.0;
+    if (base->QueryDoubleAttribute(name, &v) != tinyxml2::XML_SUCCESS)
+      throw input_error(file, std::string("aimbot_base ") + name, "missing or not a number");
+    return in_range(file, std::string("aimbot_base ") + name, v, min, max);
+  };
+  d.encoder_counts_per_rev = static_cast<int>(number("encoder_counts_per_rev", 1, 1 << 24));
+  d.limits.max_linear_mps = number("max_linear_mps", 0.01, 5.0);
+  d.limits.max_angular_radps = number("max_angular_radps", 0.01, 10.0);
+  d.limits.max_linear_accel_mps2 = number("max_linear_accel_mps2", 0.01, 20.0);
+  d.limits.max_angular_accel_radps2 = number("max_angular_accel_radps2", 0.01, 50.0);
+}
+
 }  // namespace
 
 Eigen::Isometry3d RobotDescription::T_base_camera(double pan_rad, double tilt_rad) const {
@@ -55,7 +90,9 @@ RobotDescription load_robot_description(const std::string& urdf_path) {
   if (!in) throw input_error(urdf_path, "", "cannot open URDF file");
   std::stringstream text;
   text << in.rdbuf();
-  // urdfdom logs its parse errors to the console; we report our own line.
+  // urdfdom logs its parse errors to the console (console_bridge); we report
+  // our own one line instead.
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
   if (!model) throw input_error(urdf_path, "", "not a valid URDF robot");
 
@@ -92,7 +129,22 @@ RobotDescription load_robot_description(const std::string& urdf_path) {
   d.tilt_min_rad = tilt->limits->lower;
   d.tilt_max_rad = tilt->limits->upper;
   d.ptu_speed_radps = std::min(pan->limits->velocity, tilt->limits->velocity);
-  if (!(d.ptu_speed_radps > 0.0)) throw input_error(urdf_path, "joint ptu_pan", "limit velocity must be positive");
+  in_range(urdf_path, "joint ptu_pan limit velocity", d.ptu_speed_radps, 1e-3, 100.0);
+  in_range(urdf_path, "joint ptu_pan limit lower", d.pan_min_rad, -M_PI, M_PI);
+  in_range(urdf_path, "joint ptu_pan limit upper", d.pan_max_rad, d.pan_min_rad, M_PI);
+  in_range(urdf_path, "joint ptu_tilt limit lower", d.tilt_min_rad, -M_PI_2, M_PI_2);
+  in_range(urdf_path, "joint ptu_tilt limit upper", d.tilt_max_rad, d.tilt_min_rad, M_PI_2);
+  in_range(urdf_path, "link left_wheel radius", d.wheel_radius_m, 0.01, 2.0);
+  in_range(urdf_path, "joint left_wheel_joint track", d.track_m, 0.05, 5.0);
+  in_range(urdf_path, "link base_link cylinder radius", d.body_radius_m, 0.05, 5.0);
+  in_range(urdf_path, "link base_link cylinder length", d.body_height_m, 0.05, 5.0);
+  in_range(urdf_path, "joint base_footprint_joint origin", d.base_link_height_m, -5.0, 5.0);
+  check_transform(urdf_path, "joint laser_joint", d.T_base_laser);
+  check_transform(urdf_path, "joint ptu_joint", d.T_base_ptu);
+  check_transform(urdf_path, "joint ptu_pan", d.T_ptu_pan);
+  check_transform(urdf_path, "joint ptu_tilt", d.T_pan_tilt);
+  check_transform(urdf_path, "joint camera_optical_joint", d.T_camlink_optical);
+  read_base_facts(urdf_path, text.str(), d);
   return d;
 }
 

@@ -1,13 +1,22 @@
-#include "checked_yaml.hpp"
+#include "aimbot/io/checked_yaml.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "aimbot/hal/error.hpp"
 
-namespace aimbot::tools {
+namespace aimbot::io {
+
+struct CheckedYaml::Node {
+  YAML::Node n;
+};
+
 namespace {
+
+std::shared_ptr<const CheckedYaml::Node> hold(YAML::Node n) { return std::make_shared<const CheckedYaml::Node>(CheckedYaml::Node{std::move(n)}); }
 
 std::string line_of(const YAML::Node& n) {
   const YAML::Mark m = n.Mark();
@@ -31,41 +40,54 @@ CheckedYaml CheckedYaml::load_file(const std::string& path) {
     throw input_error(path, "line " + std::to_string(e.mark.line + 1), e.msg);
   }
   if (!root.IsMap()) throw input_error(path, "", "top level must be a mapping of keys");
-  return CheckedYaml(path, root, "");
+  return CheckedYaml(path, hold(root), "");
 }
 
-CheckedYaml::CheckedYaml(std::string file, YAML::Node node, std::string path)
+CheckedYaml::CheckedYaml(std::string file, std::shared_ptr<const Node> node, std::string path)
     : file_(std::move(file)), node_(std::move(node)), path_(std::move(path)),
-      used_(std::make_shared<std::set<std::string>>()), children_(std::make_shared<std::vector<CheckedYaml>>()) {}
+      used_(std::make_shared<std::set<std::string>>()), children_(std::make_shared<std::vector<CheckedYaml>>()) {
+  // A list or mapping as a key (`[a, b]: 1`) is not a name; yaml-cpp would
+  // throw a bad conversion at the first lookup that meets it.
+  if (node_->n.IsMap())
+    for (const auto& kv : node_->n)
+      if (!kv.first.IsScalar()) throw input_error(file_, (path_.empty() ? "key" : path_) + line_of(kv.first), "a key must be a plain name");
+}
 
 std::string CheckedYaml::where(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
-bool CheckedYaml::has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+bool CheckedYaml::has(const std::string& key) const {
+  const YAML::Node n = node_->n[key];
+  return n.IsDefined() && !n.IsNull();
+}
 
-YAML::Node CheckedYaml::get(const std::string& key) const {
+std::shared_ptr<const CheckedYaml::Node> CheckedYaml::get(const std::string& key) const {
   used_->insert(key);
-  return node_[key];
+  return hold(node_->n[key]);
+}
+
+void CheckedYaml::throw_bad_choice(const std::string& key, const std::string& value, const std::string& names) const {
+  throw input_error(file_, where(key) + line_of(node_->n[key]), "'" + value + "' is not one of: " + names);
 }
 
 CheckedYaml CheckedYaml::child(const std::string& key) const {
-  const YAML::Node found = get(key);
+  const YAML::Node found = get(key)->n;
   // A missing key reads as an empty mapping (all defaults). yaml-cpp's
   // "zombie" node for a missing key must not be assigned to, so make a new one.
   const bool missing = !found.IsDefined() || found.IsNull();
   if (!missing && !found.IsMap()) throw input_error(file_, where(key) + line_of(found), "must be a mapping");
-  CheckedYaml c(file_, missing ? YAML::Node(YAML::NodeType::Map) : found, where(key));
+  CheckedYaml c(file_, hold(missing ? YAML::Node(YAML::NodeType::Map) : found), where(key));
   children_->push_back(c);
   return c;
 }
 
 std::vector<CheckedYaml> CheckedYaml::child_list(const std::string& key) const {
   std::vector<CheckedYaml> out;
-  const YAML::Node n = get(key);
+  const YAML::Node n = get(key)->n;
   if (!n.IsDefined() || n.IsNull()) return out;
   if (!n.IsSequence()) throw input_error(file_, where(key) + line_of(n), "must be a list");
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap()) throw input_error(file_, where(key) + "[" + std::to_string(i) + "]" + line_of(n[i]), "must be a mapping");
-    CheckedYaml c(file_, n[i], where(key) + "[" + std::to_string(i) + "]");
+    CheckedYaml c(file_, hold(n[i]), where(key) + "[" + std::to_string(i) + "]");
     children_->push_back(c);
     out.push_back(c);
   }
@@ -81,7 +103,7 @@ double CheckedYaml::number(const std::string& key, double fallback, double min, 
 }
 
 double CheckedYaml::number(const std::string& key, double min, double max) const {
-  const YAML::Node n = get(key);
+  const YAML::Node n = get(key)->n;
   if (!n.IsDefined() || n.IsNull()) throw input_error(file_, where(key), "missing required number");
   double v = 0.0;
   try {
@@ -102,7 +124,7 @@ int CheckedYaml::integer(const std::string& key, int fallback, int min, int max)
 }
 
 bool CheckedYaml::boolean(const std::string& key, bool fallback) const {
-  const YAML::Node n = get(key);
+  const YAML::Node n = get(key)->n;
   if (!n.IsDefined() || n.IsNull()) return fallback;
   try {
     return n.as<bool>();
@@ -112,7 +134,7 @@ bool CheckedYaml::boolean(const std::string& key, bool fallback) const {
 }
 
 std::string CheckedYaml::string(const std::string& key, const std::string& fallback) const {
-  const YAML::Node n = get(key);
+  const YAML::Node n = get(key)->n;
   if (!n.IsDefined() || n.IsNull()) return fallback;
   if (!n.IsScalar()) throw input_error(file_, where(key) + line_of(n), "must be a string");
   return n.as<std::string>();
@@ -124,7 +146,7 @@ std::string CheckedYaml::string(const std::string& key) const {
 }
 
 std::vector<std::pair<double, double>> CheckedYaml::points(const std::string& key) const {
-  const YAML::Node n = get(key);
+  const YAML::Node n = get(key)->n;
   std::vector<std::pair<double, double>> out;
   if (!n.IsDefined() || n.IsNull()) return out;
   if (!n.IsSequence()) throw input_error(file_, where(key) + line_of(n), "must be a list of [x, y]");
@@ -144,7 +166,7 @@ std::vector<std::pair<double, double>> CheckedYaml::points(const std::string& ke
 }
 
 std::vector<std::string> CheckedYaml::strings(const std::string& key) const {
-  const YAML::Node n = get(key);
+  const YAML::Node n = get(key)->n;
   std::vector<std::string> out;
   if (!n.IsDefined() || n.IsNull()) return out;
   if (!n.IsSequence()) throw input_error(file_, where(key) + line_of(n), "must be a list of strings");
@@ -156,11 +178,11 @@ std::vector<std::string> CheckedYaml::strings(const std::string& key) const {
 }
 
 void CheckedYaml::reject_unknown_keys() const {
-  for (const auto& kv : node_) {
+  for (const auto& kv : node_->n) {
     const std::string key = kv.first.as<std::string>();
     if (!used_->count(key)) throw input_error(file_, where(key) + line_of(kv.first), "unknown key");
   }
   for (const CheckedYaml& c : *children_) c.reject_unknown_keys();
 }
 
-}  // namespace aimbot::tools
+}  // namespace aimbot::io

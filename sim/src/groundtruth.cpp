@@ -106,6 +106,17 @@ hal::OccupancyGrid occupancy_slice(const Scene& scene, double height_m, double r
   return g;
 }
 
+hal::OccupancyGrid body_obstacles(const Scene& scene, double z_min_m, double z_max_m, double resolution_m, double margin_m) {
+  hal::OccupancyGrid out = occupancy_slice(scene, z_min_m, resolution_m, margin_m);
+  for (double z = z_min_m + 0.04; z <= z_max_m + 1e-9; z += 0.04) {
+    const hal::OccupancyGrid slice = occupancy_slice(scene, z, resolution_m, margin_m);
+    AIMBOT_CHECK(slice.width == out.width && slice.height == out.height, "slices share one grid");
+    for (std::size_t i = 0; i < out.cells.size(); ++i)
+      if (slice.cells[i] == 100) out.cells[i] = 100;
+  }
+  return out;
+}
+
 std::vector<SurfacePoint> sample_surface(const Scene& scene, double spacing_m, std::uint64_t seed) {
   AIMBOT_CHECK(spacing_m > 0.0, "spacing must be positive");
   Rng rng(seed, 99);

@@ -14,13 +14,14 @@
 
 namespace aimbot::sim {
 
-Eigen::Vector2d obstacle_position(const MovingObstacle& o, double t_s) {
+Eigen::Vector2d obstacle_position(const MovingObstacle& o, double walk_s) {
   if (o.waypoints_m.size() < 2 || o.speed_mps <= 0.0) return o.waypoints_m.empty() ? Eigen::Vector2d::Zero() : o.waypoints_m[0];
   double total = 0.0;
   for (std::size_t i = 1; i < o.waypoints_m.size(); ++i) total += (o.waypoints_m[i] - o.waypoints_m[i - 1]).norm();
   if (total <= 0.0) return o.waypoints_m[0];
-  // Ping-pong along the polyline.
-  double s = std::fmod(o.speed_mps * t_s, 2.0 * total);
+  // Ping-pong along the polyline (a walking time below zero walks it backwards).
+  double s = std::fmod(o.speed_mps * walk_s, 2.0 * total);
+  if (s < 0.0) s += 2.0 * total;
   if (s > total) s = 2.0 * total - s;
   for (std::size_t i = 1; i < o.waypoints_m.size(); ++i) {
     const double len = (o.waypoints_m[i] - o.waypoints_m[i - 1]).norm();
@@ -66,10 +67,19 @@ double top_z(const Shape& s) {
   return z;
 }
 
+double bottom_z(const Shape& s) {
+  const TriangleMesh m = shape_mesh(s);
+  double z = 1e9;
+  for (const auto& v : m.vertices) z = std::min(z, static_cast<double>(v.z()));
+  return z;
+}
+
+constexpr int kOverhangTag = 1;  // btCollisionObject user index of overhangs
+
 }  // namespace
 
 BaseDynamics::BaseDynamics(const World& world, const hal::RobotDescription& robot, const DriveConfig& drive,
-                           const hal::Pose2& start, const std::vector<MovingObstacle>& obstacles)
+                           const hal::Pose2& start, const std::vector<MovingObstacle>& obstacles, double overhang_above_m)
     : impl_(std::make_unique<Impl>()), robot_(robot), drive_(drive), obstacles_(obstacles) {
   auto& w = impl_->world;
   w.setGravity(btVector3(0, 0, 0));  // planar base: gravity only presses it on the floor
@@ -97,6 +107,7 @@ BaseDynamics::BaseDynamics(const World& world, const hal::RobotDescription& robo
     auto obj = std::make_unique<btCollisionObject>();
     obj->setCollisionShape(shape.get());
     obj->setWorldTransform(to_bt(T));
+    if (bottom_z(s) > overhang_above_m) obj->setUserIndex(kOverhangTag);
     w.addCollisionObject(obj.get());
     impl_->shapes.push_back(std::move(shape));
     impl_->statics.push_back(std::move(obj));
@@ -152,7 +163,8 @@ void BaseDynamics::teleport(const hal::Pose2& p) {
   body_velocity_.setZero();
 }
 
-void BaseDynamics::step(double dt_s, double t_end_s, double left_wheel_radps, double right_wheel_radps, Rng& rng) {
+void BaseDynamics::step(double dt_s, double t_end_s, double left_wheel_radps, double right_wheel_radps, Rng& rng,
+                        const std::vector<Eigen::Vector2d>& obstacle_positions_m) {
   // Slip: first-order Gauss-Markov so it wanders slowly like real floors.
   const double a = std::exp(-dt_s / drive_.slip_tau_s);
   const double b = drive_.slip_std * std::sqrt(1.0 - a * a);
@@ -168,7 +180,7 @@ void BaseDynamics::step(double dt_s, double t_end_s, double left_wheel_radps, do
   impl_->robot->setLinearVelocity(btVector3(v * std::cos(before.yaw_rad), v * std::sin(before.yaw_rad), 0));
   impl_->robot->setAngularVelocity(btVector3(0, 0, wz));
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    const Eigen::Vector2d p = obstacle_position(obstacles_[i], t_end_s);
+    const Eigen::Vector2d& p = obstacle_positions_m[i];
     const btTransform T(btQuaternion::getIdentity(), btVector3(p.x(), p.y(), 0.5 * obstacles_[i].shape.height_m));
     impl_->motion_states[i]->setWorldTransform(T);
     impl_->obstacle_bodies[i]->setWorldTransform(T);
@@ -186,14 +198,21 @@ void BaseDynamics::step(double dt_s, double t_end_s, double left_wheel_radps, do
   body_velocity_ = Eigen::Vector3d((c * dx + s * dy) / dt_s, (-s * dx + c * dy) / dt_s,
                                    std::remainder(after.yaw_rad - before.yaw_rad, 2.0 * M_PI) / dt_s);
 
-  bool contact = false;
+  bool contact = false, overhang = false;
   btDispatcher* d = impl_->world.getDispatcher();
-  for (int i = 0; i < d->getNumManifolds() && !contact; ++i) {
+  for (int i = 0; i < d->getNumManifolds(); ++i) {
     const btPersistentManifold* m = d->getManifoldByIndexInternal(i);
     if (m->getBody0() != impl_->robot.get() && m->getBody1() != impl_->robot.get()) continue;
-    for (int k = 0; k < m->getNumContacts(); ++k)
-      if (m->getContactPoint(k).getDistance() < 0.001f) contact = true;
+    const btCollisionObject* other = m->getBody0() == impl_->robot.get() ? m->getBody1() : m->getBody0();
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      if (m->getContactPoint(k).getDistance() >= 0.001f) continue;
+      contact = true;
+      if (other->getUserIndex() == kOverhangTag) overhang = true;
+    }
   }
+  if (overhang && !in_overhang_contact_ && t_end_s - last_overhang_contact_s_ >= 0.25) ++overhang_collisions_;
+  if (overhang) last_overhang_contact_s_ = t_end_s;
+  in_overhang_contact_ = overhang;
   // A contact that starts 0.25 s or more after the last one is a new
   // collision; shorter gaps are the solver chattering against one wall.
   if (contact && !in_contact_ && t_end_s - last_contact_s_ >= 0.25) ++collisions_;

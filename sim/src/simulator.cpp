@@ -33,12 +33,12 @@ struct Simulator::Views {
   struct DriveView : hal::DriveBase {
     Simulator* s;
     void command(const hal::Twist2& t) override {
-      const auto& d = s->config_.drive;
+      const auto& d = s->robot_.limits;
       s->command_.linear_mps = std::clamp(std::isfinite(t.linear_mps) ? t.linear_mps : 0.0, -d.max_linear_mps, d.max_linear_mps);
       s->command_.angular_radps = std::clamp(std::isfinite(t.angular_radps) ? t.angular_radps : 0.0, -d.max_angular_radps, d.max_angular_radps);
     }
     hal::WheelTicks ticks() const override {
-      const double counts_per_rad = s->config_.drive.encoder_counts_per_rev / (2.0 * M_PI);
+      const double counts_per_rad = s->robot_.encoder_counts_per_rev / (2.0 * M_PI);
       return hal::WheelTicks{s->time(), static_cast<std::int64_t>(std::floor(s->left_wheel_rad_ * counts_per_rad)),
                              static_cast<std::int64_t>(std::floor(s->right_wheel_rad_ * counts_per_rad))};
     }
@@ -50,6 +50,7 @@ struct Simulator::Views {
   struct CameraView : hal::RgbdCamera {
     Simulator* s;
     hal::CameraIntrinsics intrinsics() const override { return s->rgbd_.intrinsics(); }
+    void request_capture() override { s->capture_requested_ = true; }
     std::optional<hal::RgbdFrame> take_frame() override { return std::exchange(s->frame_, std::nullopt); }
   } camera;
   struct ImuView : hal::Imu {
@@ -73,7 +74,7 @@ struct Simulator::Views {
 Simulator::Simulator(const World& world, const hal::RobotDescription& robot, const SimConfig& config,
                      const hal::Pose2& start, const std::vector<MovingObstacle>& obstacles)
     : world_(world), robot_(robot), config_(config), obstacles_(obstacles), scene_(world_, shapes_of(obstacles)),
-      base_(world_, robot_, config.drive, start, obstacles), lidar_(config.lidar), rgbd_(config.camera),
+      base_(world_, robot_, config.drive, start, obstacles, robot.T_footprint_laser().translation().z()), lidar_(config.lidar), rgbd_(config.camera),
       rng_physics_(config.seed, 1), rng_lidar_(config.seed, 2), rng_camera_(config.seed, 3), rng_imu_(config.seed, 4),
       imu_model_(config.imu, rng_imu_), dt_s_(1.0 / config.physics_rate_hz),
       lidar_period_steps_(config.lidar.enabled ? period_steps(config.physics_rate_hz, config.lidar.rate_hz) : 0),
@@ -87,6 +88,10 @@ Simulator::Simulator(const World& world, const hal::RobotDescription& robot, con
   views_->camera.s = this;
   views_->imu.s = this;
   views_->pan_tilt.s = this;
+  walk_s_.assign(obstacles_.size(), 0.0);
+  walk_direction_.assign(obstacles_.size(), 1.0);
+  waited_s_.assign(obstacles_.size(), 0.0);
+  for (const MovingObstacle& o : obstacles_) obstacle_at_m_.push_back(obstacle_position(o, 0.0));
   update_obstacles_in_scene();
   fire_sensors();  // readings at t = 0
 }
@@ -121,7 +126,7 @@ Eigen::Isometry3d Simulator::true_T_world_camera() const {
 void Simulator::update_obstacles_in_scene() {
   if (obstacles_.empty()) return;
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    const Eigen::Vector2d p = obstacle_position(obstacles_[i], time());
+    const Eigen::Vector2d& p = obstacle_at_m_[i];
     Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
     T.translation() = Eigen::Vector3f(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f);
     scene_.raycaster().set_obstacle_pose(static_cast<int>(i), T);
@@ -130,7 +135,13 @@ void Simulator::update_obstacles_in_scene() {
 }
 
 void Simulator::step() {
-  const auto& d = config_.drive;
+  // A requested frame shows the state the request was made in (the caller
+  // waited for the base and the PTU to settle); it is stamped now.
+  if (capture_requested_ && config_.camera.enabled) {
+    update_obstacles_in_scene();
+    render_frame();
+  }
+  const auto& d = robot_.limits;
   // Motors: acceleration-limited approach to the commanded twist.
   v_actual_ = approach(v_actual_, command_.linear_mps, d.max_linear_accel_mps2 * dt_s_);
   w_actual_ = approach(w_actual_, command_.angular_radps, d.max_angular_accel_radps2 * dt_s_);
@@ -142,7 +153,8 @@ void Simulator::step() {
 
   const hal::Pose2 before = base_.pose();
   ++step_index_;
-  base_.step(dt_s_, time(), left_radps, right_radps, rng_physics_);
+  walk_obstacles();
+  base_.step(dt_s_, time(), left_radps, right_radps, rng_physics_, obstacle_at_m_);
   const hal::Pose2 after = base_.pose();
   distance_m_ += std::hypot(after.x_m - before.x_m, after.y_m - before.y_m);
 
@@ -152,29 +164,56 @@ void Simulator::step() {
   fire_sensors();
 }
 
+void Simulator::walk_obstacles() {
+  const hal::Pose2 robot = base_.pose();
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    const MovingObstacle& o = obstacles_[i];
+    if (o.yields) {
+      // Wait while the next half second of walking would come too close;
+      // after a while, turn back.
+      const Eigen::Vector2d ahead = obstacle_position(o, walk_s_[i] + 0.5 * walk_direction_[i]);
+      const double gap = (ahead - Eigen::Vector2d(robot.x_m, robot.y_m)).norm() - o.shape.radius_m - robot_.body_radius_m;
+      const double now_gap = (obstacle_at_m_[i] - Eigen::Vector2d(robot.x_m, robot.y_m)).norm() - o.shape.radius_m - robot_.body_radius_m;
+      if (gap < o.yield_gap_m && gap < now_gap) {
+        if ((waited_s_[i] += dt_s_) >= o.yield_patience_s) {
+          walk_direction_[i] = -walk_direction_[i];
+          waited_s_[i] = 0.0;
+        }
+        continue;
+      }
+      waited_s_[i] = 0.0;
+    }
+    walk_s_[i] += walk_direction_[i] * dt_s_;
+    obstacle_at_m_[i] = obstacle_position(o, walk_s_[i]);
+  }
+}
+
 void Simulator::run_until(double t_s) {
   while (time() + 0.5 * dt_s_ < t_s) step();
 }
 
-void Simulator::trigger_camera() {
-  update_obstacles_in_scene();
+void Simulator::render_frame() {
+  capture_requested_ = false;
   T_world_camera_last_frame_ = true_T_world_camera();
   frame_ = rgbd_.render(scene_, T_world_camera_last_frame_, time(), rng_camera_, &last_gains_);
   frame_->T_base_camera = robot_.T_base_camera(pan_rad_, tilt_rad_);
+  rendered_ = frame_;
+  digest_.add(*frame_);
   ++frames_taken_;
 }
 
 void Simulator::fire_sensors() {
   const bool lidar_due = lidar_period_steps_ > 0 && step_index_ % lidar_period_steps_ == 0;
-  const bool camera_due = camera_period_steps_ > 0 && step_index_ % camera_period_steps_ == 0;
+  const bool camera_due = config_.camera.enabled && camera_period_steps_ > 0 && step_index_ % camera_period_steps_ == 0;
   const bool imu_due = imu_period_steps_ > 0 && step_index_ % imu_period_steps_ == 0;
   if (lidar_due || camera_due) update_obstacles_in_scene();
   if (lidar_due) {
     const Eigen::Isometry3d T_world_laser = true_T_world_base() * robot_.T_footprint_laser();
     scan_ = lidar_.scan(scene_, T_world_laser, time(), rng_lidar_);
+    digest_.add(*scan_);
     ++scans_taken_;
   }
-  if (camera_due) trigger_camera();
+  if (camera_due) render_frame();
   if (imu_due) {
     const Eigen::Vector3d vel = base_.body_velocity();
     ImuTruth truth;
@@ -188,7 +227,9 @@ void Simulator::fire_sensors() {
     truth.y_m = p.y_m;
     truth.yaw_rad = p.yaw_rad;
     imu_sample_ = imu_model_.sample(truth, time(), rng_imu_);
+    digest_.add(*imu_sample_);
   }
+  digest_.add(views_->drive.ticks());
   last_body_velocity_ = base_.body_velocity();
 }
 

@@ -11,7 +11,8 @@ add_library(aimbot_stack_planning
   src/tour_local_search.cpp
   src/scan_angles.cpp
   src/scan_plan.cpp
+  src/scan_plan_yaml.cpp
 )
 target_include_directories(aimbot_stack_planning PUBLIC include)
-target_link_libraries(aimbot_stack_planning PUBLIC aimbot_hal Eigen3::Eigen PRIVATE opencv_core opencv_imgproc)
+target_link_libraries(aimbot_stack_planning PUBLIC aimbot_hal aimbot_io Eigen3::Eigen PRIVATE opencv_core opencv_imgproc)
 aimbot_warnings(aimbot_stack_planning)

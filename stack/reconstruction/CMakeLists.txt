@@ -10,10 +10,11 @@ add_library(aimbot_stack_reconstruction
   src/registration_information.cpp
   src/multiview.cpp
   src/reconstruction.cpp
+  src/reconstruction_yaml.cpp
 )
 target_include_directories(aimbot_stack_reconstruction PUBLIC include)
 target_include_directories(aimbot_stack_reconstruction SYSTEM PRIVATE ${AIMBOT_PCL_INCLUDE_DIR})
 target_link_libraries(aimbot_stack_reconstruction
-  PUBLIC aimbot_hal aimbot_stack_registration Eigen3::Eigen
+  PUBLIC aimbot_hal aimbot_io aimbot_stack_registration Eigen3::Eigen
   PRIVATE ${AIMBOT_RECON_PCL_LIBRARIES})
 aimbot_warnings(aimbot_stack_reconstruction)

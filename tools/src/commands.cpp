@@ -25,7 +25,7 @@ void sense(const SenseOptions& o) {
   s.pan_tilt().command(o.pan_deg * M_PI / 180.0, o.tilt_deg * M_PI / 180.0);
   // Let the servos reach their angles (at most 0.21 s per 60 degrees).
   while (s.pan_tilt().state().moving) s.step();
-  s.trigger_camera();
+  s.camera().request_capture();
   s.step();  // a fresh scan and IMU sample at the same pose (the base is still)
   std::filesystem::create_directories(o.out_dir);
   const auto scan = s.laser().take_scan();

@@ -14,7 +14,7 @@
 #include "aimbot/stack/pose_ekf.hpp"
 #include "aimbot/stack/scan_matcher.hpp"
 #include "aimbot/stack/wheel_odometry.hpp"
-#include "drive_controller.hpp"
+#include "scripted_harness.hpp"
 #include "scenario.hpp"
 
 namespace aimbot::tools {
@@ -49,7 +49,7 @@ int compare_pose_command(const std::string& scenario_path) {
   const Eigen::Isometry3d T_fl = robot.T_footprint_laser();
   const hal::Pose2 mount{T_fl.translation().x(), T_fl.translation().y(), std::atan2(T_fl(1, 0), T_fl(0, 0))};
   // Every estimator starts at the odom origin (it does not know the start).
-  stack::WheelOdometry odo({robot.wheel_radius_m, robot.track_m, cfg.drive.encoder_counts_per_rev});
+  stack::WheelOdometry odo({robot.wheel_radius_m, robot.track_m, robot.encoder_counts_per_rev});
   odo.update(s.drive_base().ticks());
   stack::PoseEkf ekf(ekf_config(stack::PoseEkfMode::kOdometryAndScanMatcher));
   stack::ScanMatcher matcher;
@@ -150,16 +150,9 @@ int compare_pose_command(const std::string& scenario_path) {
   row("scan matcher + EKF + graph SLAM (the pipeline)", pipeline.slam().trajectory());
   std::printf("\n| localization (map frame, no alignment) | RMSE | max error | final error |\n|---|---|---|---|\n");
   auto loc_row = [&](const Track& tr) {
-    double sum = 0, worst = 0, last = 0;
-    for (std::size_t i = 0; i < tr.poses.size(); ++i) {
-      // Truth rows are in the world frame; the map is the world's.
-      const Eigen::Vector3d tw = truth.poses[i].T.translation();
-      const double e = (tr.poses[i].T.translation() - tw).head<2>().norm();
-      sum += e * e;
-      worst = std::max(worst, e);
-      last = e;
-    }
-    std::printf("| %s | %.3f m | %.3f m | %.3f m |\n", tr.name, std::sqrt(sum / std::max<std::size_t>(1, tr.poses.size())), worst, last);
+    // Truth rows are in the world frame; the map is the world's.
+    const eval::PositionErrors e = eval::position_errors(eval::associate(truth.poses, tr.poses, 1e-6));
+    std::printf("| %s | %.3f m | %.3f m | %.3f m |\n", tr.name, e.rmse_m, e.max_m, e.final_m);
   };
   loc_row(l_odo);
   loc_row(l_sm);

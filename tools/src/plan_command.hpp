@@ -13,17 +13,8 @@
 
 #include "aimbot/hal/types.hpp"
 #include "aimbot/stack/planning/scan_plan.hpp"
-#include "checked_yaml.hpp"
 
 namespace aimbot::tools {
-
-// Reads planner settings from a mapping (keys: filter, goals, angles,
-// camera, robot, start, coverage_resolution_m); every key is checked.
-// Unknown keys are reported by the caller's reject_unknown_keys().
-void read_plan_config(const CheckedYaml& y, stack::planning::ScanPlanConfig& config);
-
-// Defaults with the camera height, pan limits and body radius of the robot's URDF.
-stack::planning::ScanPlanConfig default_plan_config(const std::string& urdf_path);
 
 // plan.json text: status, message, goals (x_m, y_m, base_yaw_deg, shots with
 // base_yaw_deg, pan_deg, tilt_deg, heading_deg, knw), tour length, every

@@ -6,8 +6,9 @@
 
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/sim/groundtruth.hpp"
-#include "aimbot/stack/planning/coverage_grid.hpp"
-#include "checked_yaml.hpp"
+#include "aimbot/eval/plan_coverage.hpp"
+#include "aimbot/io/checked_yaml.hpp"
+#include "aimbot/stack/planning/scan_plan_yaml.hpp"
 #include "plan_command.hpp"
 
 namespace aimbot::tools {
@@ -43,11 +44,11 @@ bool any_visible(const sim::Raycaster& rc, const Eigen::Vector3f& p, const std::
 
 }  // namespace
 
-void read_plan_spec(const CheckedYaml& y, const std::string& robot_path, PlanScenarioSpec& spec) {
+void read_plan_spec(const io::CheckedYaml& y, const hal::RobotDescription& robot, PlanScenarioSpec& spec) {
   spec.enabled = y.boolean("enabled", true);
   spec.surface_spacing_m = y.number("surface_spacing_m", spec.surface_spacing_m, 0.01, 1.0);
-  spec.config = default_plan_config(robot_path);
-  if (y.has("config")) read_plan_config(y.child("config"), spec.config);
+  spec.config = pl::default_plan_config(robot);
+  if (y.has("config")) pl::read_plan_config(y.child("config"), spec.config);
 }
 
 void run_plan_in_scenario(const PlanScenarioSpec& spec, const hal::OccupancyGrid& map, const Eigen::Isometry3d& T_world_map,
@@ -66,7 +67,7 @@ void run_plan_in_scenario(const PlanScenarioSpec& spec, const hal::OccupancyGrid
   report.set("plan_shots", [&] { double n = 0; for (const auto& g : plan.goals) n += static_cast<double>(g.shots.size()); return n; }());
   report.set("plan_tour_m", plan.tour_length_m);
   report.set("plan_coverage_2d", plan.predicted_coverage_2d);
-  report.set("plan_time_s", plan.goal_generation_s + plan.distances_s + plan.tour_s + plan.angles_s);
+  report.set("plan_wall_s", plan.goal_generation_s + plan.distances_s + plan.tour_s + plan.angles_s);
 
   // Shots in the world.
   const sim::Raycaster& rc = scene.raycaster();
@@ -97,91 +98,26 @@ void run_plan_in_scenario(const PlanScenarioSpec& spec, const hal::OccupancyGrid
   }
   report.set("plan_goals_blocked", blocked);
 
-  // Reference viewpoints for "scannable": reachable cells of the true grid.
-  pl::MapFilterConfig filter;
-  filter.median_filter_m = 0.0;
-  const pl::PreparedMap truth = pl::prepare_map(truth_grid, filter);
-  const pl::CoverageGrid tg = pl::make_coverage_grid(truth, 0.5, cfg.robot_radius_m,
-                                                     Eigen::Vector2d(start_world.x_m, start_world.y_m));
-  std::vector<Eigen::Vector3f> ref;
-  for (std::size_t i = 0; i < tg.reachable.size(); ++i)
-    if (tg.reachable[i]) {
-      const Eigen::Vector2d c = tg.center(i);
-      ref.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(cfg.camera.height_m));
-    }
-  const auto points = sim::sample_surface(scene, spec.surface_spacing_m, 7);
-  const double th = std::tan(0.5 * camera.hfov_deg * M_PI / 180.0), tv = std::tan(0.5 * camera.vfov_deg * M_PI / 180.0);
-  const double half_v = 0.5 * camera.vfov_deg * M_PI / 180.0;
-  int walls = 0, scannable = 0, covered = 0;
-  std::vector<Eigen::Vector3f> origins;
-  for (const auto& sp : points) {
-    if (std::abs(sp.normal.z()) >= 0.3f || sp.position_m.z() < 0.0f || sp.position_m.z() > cfg.camera.wall_height_m) continue;
-    {
-      // Faces looking out of the building (into the grid's unknown outside) are not walls to scan.
-      const Eigen::Vector2f q = sp.position_m.head<2>() + 0.1f * sp.normal.head<2>().normalized();
-      const int c = static_cast<int>(std::floor((q.x() - truth_grid.origin.x_m) / truth_grid.resolution_m));
-      const int r = static_cast<int>(std::floor((q.y() - truth_grid.origin.y_m) / truth_grid.resolution_m));
-      if (c < 0 || r < 0 || c >= truth_grid.width || r >= truth_grid.height || truth_grid.at(c, r) < 0) continue;
-    }
-    ++walls;
-    const Eigen::Vector3f p = sp.position_m + 0.005f * sp.normal;  // just off the surface
-    origins.clear();
-    for (const auto& o : ref) {
-      const Eigen::Vector3f v = p - o;
-      const double rho = v.norm(), e = std::atan2(v.z(), v.head<2>().norm());
-      if (v.head<2>().dot(sp.normal.head<2>()) > 0) continue;  // looking at the back of the surface
-      bool ok = false;
-      for (double t : cfg.camera.tilts_rad) {
-        const double off = e + t;  // angle between the ray and the axis tilted by t (positive down)
-        const double depth = rho * std::cos(off);
-        ok = ok || (std::abs(off) <= half_v && depth >= camera.range_min_m && depth <= camera.range_max_m);
-      }
-      if (ok) origins.push_back(o);
-    }
-    if (!any_visible(rc, p, origins)) continue;
-    ++scannable;
-    origins.clear();
-    for (const auto& s : shots) {
-      const Eigen::Vector3d q = s.T_world_camera.inverse() * p.cast<double>();
-      if (q.z() < camera.range_min_m || q.z() > camera.range_max_m) continue;
-      if (std::abs(q.x()) > th * q.z() || std::abs(q.y()) > tv * q.z()) continue;
-      origins.push_back(s.origin);
-    }
-    if (any_visible(rc, p, origins)) ++covered;
-  }
-  report.set("plan_wall_points", walls);
-  report.set("plan_scannable_points", scannable);
-  report.set("plan_coverage", scannable ? static_cast<double>(covered) / scannable : 0.0);
-  report.set("plan_coverage_all", walls ? static_cast<double>(covered) / walls : 0.0);
-}
-
-std::vector<ScanStop> stops_from_plan(const stack::planning::ScanPlan& plan, bool from_start) {
-  std::vector<ScanStop> stops;
-  for (std::size_t g = 0; g < plan.goals.size(); ++g) {
-    // The leg that arrives at goal g: tour_paths[g] from the start, else [g - 1].
-    const std::size_t leg = from_start ? g : g - 1;
-    if ((from_start || g > 0) && leg < plan.tour_paths.size()) {
-      const auto& path = plan.tour_paths[leg];
-      double since_m = 0.0;
-      for (std::size_t k = 1; k + 1 < path.size(); ++k) {
-        since_m += (path[k] - path[k - 1]).norm();
-        if (since_m < 0.5) continue;
-        since_m = 0.0;
-        ScanStop via;
-        via.position_m = path[k];
-        via.reach_m = 0.25;
-        stops.push_back(via);
-      }
-    }
-    for (const auto& shot : plan.goals[g].shots) {
-      ScanStop s;
-      s.position_m = plan.goals[g].position_m;
-      s.yaw_rad = shot.base_yaw_rad;
-      s.shots_deg = {{shot.pan_rad * 180.0 / M_PI, shot.tilt_rad * 180.0 / M_PI}};
-      stops.push_back(s);
-    }
-  }
-  return stops;
+  // Scored by the judge's own reachability and the true world's rays.
+  std::vector<eval::SurfaceSample> samples;
+  for (const auto& sp : sim::sample_surface(scene, spec.surface_spacing_m, 7)) samples.push_back({sp.position_m, sp.normal});
+  eval::CoverageCamera cam;
+  cam.hfov_rad = camera.hfov_deg * M_PI / 180.0;
+  cam.vfov_rad = camera.vfov_deg * M_PI / 180.0;
+  cam.range_min_m = camera.range_min_m;
+  cam.range_max_m = camera.range_max_m;
+  cam.height_m = cfg.camera.height_m;
+  cam.wall_height_m = cfg.camera.wall_height_m;
+  cam.tilts_rad = cfg.camera.tilts_rad;
+  std::vector<Eigen::Isometry3d> T_shots;
+  for (const Eye& e : shots) T_shots.push_back(e.T_world_camera);
+  const eval::PlanCoverage c = eval::plan_coverage(
+      samples, truth_grid, Eigen::Vector2d(start_world.x_m, start_world.y_m), cfg.robot_radius_m, cam, T_shots,
+      [&](const Eigen::Vector3f& p, const std::vector<Eigen::Vector3f>& origins) { return any_visible(rc, p, origins); });
+  report.set("plan_wall_points", c.wall_points);
+  report.set("plan_scannable_points", c.scannable_points);
+  report.set("plan_coverage", c.coverage);
+  report.set("plan_coverage_all", c.coverage_all);
 }
 
 }  // namespace aimbot::tools

@@ -10,8 +10,7 @@
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/io/cloud_io.hpp"
 #include "aimbot/io/tum.hpp"
-#include "checked_yaml.hpp"
-#include "reconstruction_config.hpp"
+#include "aimbot/stack/reconstruction_yaml.hpp"
 
 namespace aimbot::tools {
 namespace {
@@ -83,14 +82,14 @@ ReconstructOutput reconstruct_scans(std::vector<io::ScanFile> files, const stack
 int reconstruct_command(const ReconstructCommandOptions& c) {
   stack::ReconstructionOptions options;
   if (!c.config_path.empty()) {
-    const CheckedYaml y = CheckedYaml::load_file(c.config_path);
-    read_reconstruction_options(y, options);
+    const io::CheckedYaml y = io::CheckedYaml::load_file(c.config_path);
+    stack::read_reconstruction_options(y, options);
     y.reject_unknown_keys();
   }
   if (!c.method.empty()) options.registration.method = stack::parse_registration_method(c.method, "command line: --method");
   if (!c.target.empty()) {
     if (c.target != "model" && c.target != "previous") throw InputError("command line: --target must be 'model' or 'previous'");
-    options.target = c.target;
+    options.target = c.target == "model" ? stack::RegistrationTarget::kModel : stack::RegistrationTarget::kPrevious;
   }
   if (c.no_refine) options.refine = false;
   if (c.no_colour) options.colour_correction = false;

@@ -1,6 +1,9 @@
-// `aimbot run`: drives the simulated robot through a scenario's scripted
-// route and scores the run. The scripted controller steers on ground truth:
-// it is the test harness, not the stack (the stack only ever sees the HAL).
+// `aimbot run`: the composition root of a scenario. It builds the backend
+// (the simulator, or a log for replay), hands its interfaces to the robot
+// program (stack/robot), adds what the scenario asks of the robot (the
+// scripted harness of the older scenarios, navigation goals, or the robot's
+// own scan tour) and an observer with ground truth that the robot never
+// reads, steps them in simulated time, and scores the run.
 #pragma once
 
 #include <optional>
@@ -18,7 +21,9 @@ struct RunOptions {
 };
 
 // Writes groundtruth.tum, odometry.tum, metrics.json, report.html (+ PNG)
-// into out_dir and returns the scored report. Throws InputError on bad input.
+// and what the scenario's parts produce into out_dir, after clearing what a
+// previous run there left of those. Returns the scored report. Throws
+// InputError on bad input.
 eval::MetricsReport run_scenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace aimbot::tools

@@ -3,15 +3,20 @@
 #include <cmath>
 #include <filesystem>
 
+#include "aimbot/eval/metrics_report.hpp"
 #include "aimbot/hal/error.hpp"
 #include "aimbot/hal/robot_interfaces.hpp"
-#include "checked_yaml.hpp"
-#include "reconstruction_config.hpp"
+#include "aimbot/io/checked_yaml.hpp"
+#include "aimbot/hal/robot_description.hpp"
+#include "aimbot/stack/planning/scan_plan_yaml.hpp"
+#include "aimbot/stack/reconstruction_yaml.hpp"
+#include "aimbot/stack/robot/robot_config_yaml.hpp"
 
 namespace aimbot::tools {
 namespace {
 
 namespace fs = std::filesystem;
+using io::CheckedYaml;
 
 std::string relative_to(const std::string& file, const std::string& p) {
   fs::path q(p);
@@ -28,7 +33,6 @@ void read_lidar(const CheckedYaml& y, sim::LidarConfig& c) {
   c.range_max_m = y.number("range_max_m", c.range_max_m, 0.5, 100.0);
   c.noise_std_m = y.number("noise_std_m", c.noise_std_m, 0.0, 1.0);
   c.dropout_prob = y.number("dropout_prob", c.dropout_prob, 0.0, 1.0);
-  c.max_range_prob = y.number("max_range_prob", c.max_range_prob, 0.0, 1.0);
   if (c.range_min_m >= c.range_max_m) throw input_error(y.file(), y.where("range_min_m"), "must be below range_max_m");
 }
 
@@ -78,20 +82,92 @@ void read_imu(const CheckedYaml& y, sim::ImuConfig& c) {
 }
 
 void read_base(const CheckedYaml& y, sim::DriveConfig& c) {
-  c.max_linear_mps = y.number("max_linear_mps", c.max_linear_mps, 0.01, 5.0);
-  c.max_angular_radps = y.number("max_angular_radps", c.max_angular_radps, 0.01, 10.0);
-  c.max_linear_accel_mps2 = y.number("max_linear_accel_mps2", c.max_linear_accel_mps2, 0.01, 20.0);
-  c.max_angular_accel_radps2 = y.number("max_angular_accel_radps2", c.max_angular_accel_radps2, 0.01, 50.0);
   c.slip_std = y.number("slip_std", c.slip_std, 0.0, 0.5);
   c.slip_tau_s = y.number("slip_tau_s", c.slip_tau_s, 0.001, 100.0);
   c.right_wheel_radius_scale = y.number("right_wheel_radius_scale", c.right_wheel_radius_scale, 0.8, 1.2);
   c.track_scale = y.number("track_scale", c.track_scale, 0.8, 1.2);
-  c.encoder_counts_per_rev = y.integer("encoder_counts_per_rev", c.encoder_counts_per_rev, 1, 1 << 24);
 }
 
 }  // namespace
 
 std::string default_robot_path() { return std::string(AIMBOT_SOURCE_DIR) + "/robot/aimbot.urdf"; }
+
+namespace {
+
+void read_scripted(const CheckedYaml& y, Scenario& s) {
+  const CheckedYaml drive = y.child("scripted_drive");
+  for (const auto& [x, yy] : drive.points("waypoints")) s.drive.waypoints_m.emplace_back(x, yy);
+  s.drive.loops = drive.integer("loops", 1, 1, 1000);
+  s.drive.speed_mps = drive.number("speed_mps", s.drive.speed_mps, 0.01, 5.0);
+  s.drive.yaw_rate_dps = drive.number("yaw_rate_dps", s.drive.yaw_rate_dps, 1.0, 360.0);
+  s.drive.reach_radius_m = drive.number("reach_radius_m", s.drive.reach_radius_m, 0.01, 5.0);
+  if (!y.has("scripted_stops")) return;
+  const CheckedYaml stops = y.child("scripted_stops");
+  s.scan_settle_s = stops.number("settle_s", s.scan_settle_s, 0.0, 60.0);
+  for (const CheckedYaml& st : stops.child_list("stops")) {
+    ScanStop stop;
+    stop.position_m = {st.number("x_m", -1e4, 1e4), st.number("y_m", -1e4, 1e4)};
+    if (st.has("yaw_deg")) stop.yaw_rad = st.number("yaw_deg", -360.0, 360.0) * M_PI / 180.0;
+    stop.shots_deg = st.points("shots");
+    if (stop.shots_deg.empty()) throw input_error(s.path, st.where("shots"), "needs at least one [pan_deg, tilt_deg]");
+    for (const auto& [pan, tilt] : stop.shots_deg)
+      if (std::abs(pan) > 180.0 || std::abs(tilt) > 90.0) throw input_error(s.path, st.where("shots"), "pan must be within +-180 deg and tilt within +-90 deg");
+    s.scripted_stops.push_back(stop);
+  }
+  if (s.scripted_stops.empty()) throw input_error(s.path, "scripted_stops.stops", "needs at least one stop");
+  if (!s.drive.waypoints_m.empty()) throw input_error(s.path, "scripted_drive.waypoints", "give waypoints or scripted_stops, not both");
+}
+
+void read_tasks(const CheckedYaml& y, Scenario& s) {
+  if (y.has("goals")) {
+    const CheckedYaml g = y.child("goals");
+    s.goals.enabled = true;
+    s.goals.count = g.integer("count", s.goals.count, 1, 100000);
+    s.goals.seed = static_cast<std::uint64_t>(g.number("seed", 0, 0, 9.0e15));
+    s.goals.clearance_m = g.number("clearance_m", s.goals.clearance_m, 0.0, 5.0);
+    s.goals.min_leg_m = g.number("min_leg_m", s.goals.min_leg_m, 0.0, 1000.0);
+    s.goals.timeout_per_goal_s = g.number("timeout_per_goal_s", s.goals.timeout_per_goal_s, 1.0, 86400.0);
+    s.goals.use_yaw = g.boolean("use_yaw", s.goals.use_yaw);
+  }
+  if (y.has("scan_tour")) {
+    const CheckedYaml t = y.child("scan_tour");
+    s.tour.enabled = true;
+    s.tour.settle_s = t.number("settle_s", s.tour.settle_s, 0.0, 60.0);
+    s.tour.config = stack::planning::default_plan_config(hal::load_robot_description(s.robot_path));
+    if (t.has("config")) stack::planning::read_plan_config(t.child("config"), s.tour.config);
+  }
+  const int asked = (s.scripted() ? 1 : 0) + (s.goals.enabled ? 1 : 0) + (s.tour.enabled ? 1 : 0);
+  if (asked > 1) throw input_error(s.path, "goals", "give one of scripted_drive, scripted_stops, goals, scan_tour");
+  if (s.robot_drives() && s.capture.every_m > 0.0) throw input_error(s.path, "sensors.camera.capture_every_m", "scripted captures need a scripted drive");
+}
+
+void read_faults(const CheckedYaml& y, Scenario& s) {
+  const CheckedYaml f = y.child("faults");
+  if (!f.has("kidnap")) return;
+  const CheckedYaml k = f.child("kidnap");
+  s.kidnap.at_s = k.number("at_s", 0.0, 1e6);
+  s.kidnap.to = {k.number("x_m", -1e4, 1e4), k.number("y_m", -1e4, 1e4), k.number("yaw_deg", 0.0, -360.0, 360.0) * M_PI / 180.0};
+  s.kidnap.resume_waypoint = k.integer("resume_waypoint", 0, 0, 100000);
+}
+
+void read_reconstruction(const CheckedYaml& y, Scenario& s) {
+  const CheckedYaml recon = y.child("reconstruction");
+  s.reconstruction.enabled = recon.boolean("enabled", false);
+  s.reconstruction.surface_spacing_m = recon.number("surface_spacing_m", s.reconstruction.surface_spacing_m, 0.002, 0.5);
+  stack::read_reconstruction_options(recon, s.reconstruction.options);
+  for (const std::string& m : recon.strings("compare_methods"))
+    s.reconstruction.compare_methods.push_back(stack::parse_registration_method(m, s.path + ": reconstruction.compare_methods"));
+  s.reconstruction.compare_reregister_every = recon.integer("compare_reregister_every", 0, 0, 1000);
+  // The robot saves the frames it is given (scripted captures) or the shots
+  // it asked for (its own scan tour).
+  auto& scans = s.robot.scans;
+  if (s.reconstruction.enabled && scans.mode == stack::robot::ScanSaving::kOff)
+    scans.mode = s.tour.enabled ? stack::robot::ScanSaving::kRequested : stack::robot::ScanSaving::kEveryFrame;
+  if (scans.mode != stack::robot::ScanSaving::kOff && !s.sim.camera.enabled)
+    throw input_error(s.path, "stack.scans.save", "saving scans needs the camera (sensors.camera.enabled)");
+}
+
+}  // namespace
 
 Scenario load_scenario(const std::string& path) {
   const CheckedYaml y = CheckedYaml::load_file(path);
@@ -99,93 +175,43 @@ Scenario load_scenario(const std::string& path) {
   s.path = path;
   s.name = y.string("name", fs::path(path).stem().string());
   s.description = y.string("description", "");
-  hal::Backend backend = hal::Backend::kSim;
   const std::string backend_name = y.string("backend", "sim");
-  if (!hal::parse_backend(backend_name, &backend)) throw input_error(path, "backend", "unknown backend '" + backend_name + "' (sim, replay, real)");
-  // Scenarios script a simulated world; replay and real runs come through
-  // `aimbot slam` and the robot launcher (issue 3 and later), not scenarios.
-  if (backend != hal::Backend::kSim) throw input_error(path, "backend", "scenarios run on the 'sim' backend only");
-  s.world_path = relative_to(path, y.string("world"));
+  if (!hal::parse_backend(backend_name, &s.backend)) throw input_error(path, "backend", "unknown backend '" + backend_name + "' (sim, replay, real)");
+  if (s.backend == hal::BackendKind::kReplay) s.log_path = relative_to(path, y.string("log"));
+  s.world_path = s.backend == hal::BackendKind::kSim ? relative_to(path, y.string("world")) : "";
   s.robot_path = y.has("robot") ? relative_to(path, y.string("robot")) : default_robot_path();
   s.sim.seed = static_cast<std::uint64_t>(y.number("seed", 1, 0, 9.0e15));
   s.duration_s = y.number("duration_s", s.duration_s, 0.01, 86400.0);
   s.sim.physics_rate_hz = y.number("physics_rate_hz", s.sim.physics_rate_hz, 50.0, 10000.0);
 
   const CheckedYaml start = y.child("start");
-  s.start.x_m = start.number("x_m", -1e4, 1e4);
-  s.start.y_m = start.number("y_m", -1e4, 1e4);
+  s.start.x_m = start.number("x_m", 0.0, -1e4, 1e4);
+  s.start.y_m = start.number("y_m", 0.0, -1e4, 1e4);
   s.start.yaw_rad = start.number("yaw_deg", 0.0, -360.0, 360.0) * M_PI / 180.0;
-
-  const CheckedYaml drive = y.child("drive");
-  for (const auto& [x, yy] : drive.points("waypoints")) s.drive.waypoints_m.emplace_back(x, yy);
-  s.drive.loops = drive.integer("loops", 1, 1, 1000);
-  s.drive.speed_mps = drive.number("speed_mps", s.drive.speed_mps, 0.01, 5.0);
-  s.drive.yaw_rate_dps = drive.number("yaw_rate_dps", s.drive.yaw_rate_dps, 1.0, 360.0);
-  s.drive.reach_radius_m = drive.number("reach_radius_m", s.drive.reach_radius_m, 0.01, 5.0);
 
   const CheckedYaml sensors = y.child("sensors");
   read_lidar(sensors.child("lidar"), s.sim.lidar);
   read_camera(sensors.child("camera"), s.sim.camera, s.sim.camera_rate_hz, s.capture);
   read_imu(sensors.child("imu"), s.sim.imu);
   read_base(y.child("base"), s.sim.drive);
-  const CheckedYaml slam = y.child("slam");
-  s.slam.enabled = slam.boolean("enabled", false);
-  s.slam.use_odometry = slam.boolean("use_odometry", true);
-  s.slam.loop_closure = slam.boolean("loop_closure", true);
-  const CheckedYaml loc = y.child("localization");
-  s.localization.enabled = loc.boolean("enabled", false);
-  s.localization.global_start = loc.boolean("global_start", false);
-  s.localization.feed = loc.string("feed", "ekf");
-  if (s.localization.feed != "ekf" && s.localization.feed != "odometry")
-    throw input_error(path, "localization.feed", "must be 'ekf' or 'odometry'");
-  if (loc.has("kidnap")) {
-    const CheckedYaml k = loc.child("kidnap");
-    s.localization.kidnap_at_s = k.number("at_s", 0.0, 1e6);
-    s.localization.kidnap_to = {k.number("x_m", -1e4, 1e4), k.number("y_m", -1e4, 1e4),
-                                k.number("yaw_deg", 0.0, -360.0, 360.0) * M_PI / 180.0};
-    s.localization.kidnap_resume_waypoint = k.integer("resume_waypoint", 0, 0, 100000);
-  }
-
-  const CheckedYaml recon = y.child("reconstruction");
-  s.reconstruction.enabled = recon.boolean("enabled", false);
-  s.reconstruction.pose_source = recon.string("pose_source", s.reconstruction.pose_source);
-  if (s.reconstruction.pose_source != "odometry" && s.reconstruction.pose_source != "slam")
-    throw input_error(path, "reconstruction.pose_source", "must be 'odometry' or 'slam'");
-  s.reconstruction.surface_spacing_m = recon.number("surface_spacing_m", s.reconstruction.surface_spacing_m, 0.002, 0.5);
-  read_reconstruction_options(recon, s.reconstruction.options);
-  auto& ds = s.reconstruction.depth_smoothing;
-  ds.radius_px = recon.integer("depth_smoothing_px", ds.radius_px, 0, 10);
-  ds.range_sigma_k = recon.number("depth_smoothing_sigma_k", ds.range_sigma_k, 1e-5, 0.1);
-  ds.gate_sigmas = recon.number("depth_smoothing_gate_sigmas", ds.gate_sigmas, 0.1, 100.0);
-  for (const std::string& m : recon.strings("compare_methods"))
-    s.reconstruction.compare_methods.push_back(stack::parse_registration_method(m, path + ": reconstruction.compare_methods"));
-  s.reconstruction.compare_reregister_every = recon.integer("compare_reregister_every", 0, 0, 1000);
-  if (s.reconstruction.enabled && s.reconstruction.pose_source == "slam" && !s.slam.enabled)
-    throw input_error(path, "reconstruction.pose_source", "'slam' needs slam.enabled: true");
-  if (y.has("scan_stops")) {
-    const CheckedYaml stops = y.child("scan_stops");
-    s.scan_settle_s = stops.number("settle_s", s.scan_settle_s, 0.0, 60.0);
-    s.scan_stops_from_plan = stops.boolean("from_plan", false);
-    for (const CheckedYaml& st : stops.child_list("stops")) {
-      ScanStop stop;
-      stop.position_m = {st.number("x_m", -1e4, 1e4), st.number("y_m", -1e4, 1e4)};
-      if (st.has("yaw_deg")) stop.yaw_rad = st.number("yaw_deg", -360.0, 360.0) * M_PI / 180.0;
-      stop.shots_deg = st.points("shots");
-      if (stop.shots_deg.empty()) throw input_error(path, st.where("shots"), "needs at least one [pan_deg, tilt_deg]");
-      for (const auto& [pan, tilt] : stop.shots_deg)
-        if (std::abs(pan) > 180.0 || std::abs(tilt) > 90.0) throw input_error(path, st.where("shots"), "pan must be within +-180 deg and tilt within +-90 deg");
-      s.scan_stops.push_back(stop);
-    }
-    if (s.scan_stops.empty() && !s.scan_stops_from_plan) throw input_error(path, "scan_stops.stops", "needs at least one stop");
-    if (!s.scan_stops.empty() && s.scan_stops_from_plan) throw input_error(path, "scan_stops.stops", "give stops or from_plan, not both");
-    if (!s.drive.waypoints_m.empty()) throw input_error(path, "drive.waypoints", "give waypoints or scan_stops, not both");
-  }
+  stack::robot::read_robot_config(y.child("stack"), s.robot, &s.robot_initial_pose_given);
+  read_scripted(y, s);
+  read_tasks(y, s);
+  read_faults(y, s);
+  read_reconstruction(y, s);
+  s.robot.drive = s.robot_drives();
+  if (s.backend == hal::BackendKind::kReplay && (s.robot_drives() || s.scripted()))
+    throw input_error(path, "backend", "a log cannot be driven: replay scenarios take no drive, stops, goals or tour");
+  if (s.kidnap.at_s >= 0 && s.backend != hal::BackendKind::kSim) throw input_error(path, "faults.kidnap", "needs the simulator");
 
   for (const CheckedYaml& o : y.child_list("obstacles")) {
     sim::MovingObstacle m;
     m.shape.radius_m = o.number("radius_m", m.shape.radius_m, 0.01, 5.0);
     m.shape.height_m = o.number("height_m", m.shape.height_m, 0.01, 5.0);
     m.speed_mps = o.number("speed_mps", m.speed_mps, 0.0, 5.0);
+    m.yields = o.boolean("yields", m.yields);
+    m.yield_gap_m = o.number("yield_gap_m", m.yield_gap_m, 0.0, 5.0);
+    m.yield_patience_s = o.number("yield_patience_s", m.yield_patience_s, 0.0, 3600.0);
     for (const auto& [x, yy] : o.points("waypoints")) m.waypoints_m.emplace_back(x, yy);
     if (m.waypoints_m.empty()) throw input_error(path, o.where("waypoints"), "needs at least one point");
     s.obstacles.push_back(m);
@@ -195,9 +221,11 @@ Scenario load_scenario(const std::string& path) {
     static const char* ops[] = {"<", "<=", ">", ">=", "==", "!="};
     if (std::none_of(std::begin(ops), std::end(ops), [&](const char* op) { return spec.op == op; }))
       throw input_error(path, c.where("op"), "unknown operator '" + spec.op + "' (use < <= > >= == !=)");
+    if (eval::is_wall_clock_metric(spec.metric))
+      throw input_error(path, c.where("metric"), "'" + spec.metric + "' is a wall-clock figure: it is reported, never a pass criterion (measure speed in a benchmark)");
     s.criteria.push_back(spec);
   }
-  if (y.has("plan")) read_plan_spec(y.child("plan"), s.robot_path, s.plan);
+  if (y.has("plan")) read_plan_spec(y.child("plan"), hal::load_robot_description(s.robot_path), s.plan);
   y.reject_unknown_keys();
   return s;
 }

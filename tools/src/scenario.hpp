@@ -1,36 +1,33 @@
-// A scenario: a world, a robot, simulator settings, a scripted drive and the
-// pass criteria. Read from YAML with every key checked (unknown keys and
-// out-of-range values are InputErrors naming the file and key).
+// A scenario: a backend (a simulated world with its settings, or a recorded
+// log), the robot program's configuration (the `stack:` block, read by
+// stack/robot), what is asked of the robot (a test harness or a task), the
+// evaluation to run, and the pass criteria. Read from YAML with every key
+// checked (unknown keys and out-of-range values are InputErrors naming the
+// file and key).
+//
+// What is asked, at most one of:
+//  - scripted_drive: waypoints driven by a harness that steers on ground
+//    truth (the older test scenarios: the robot program only senses);
+//  - scripted_stops: the same harness drives to stops and takes shots;
+//  - goals: seeded random reachable goals the robot program navigates to on
+//    its own estimates (navigation scenarios);
+//  - scan_tour: the robot plans its scans on its map and drives the tour.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "aimbot/hal/robot_interfaces.hpp"
 #include "aimbot/hal/types.hpp"
 #include "aimbot/sim/physics.hpp"
 #include "aimbot/sim/simulator.hpp"
-#include "scan_session.hpp"
-#include "scan_stops.hpp"
+#include "aimbot/stack/robot/robot_config.hpp"
 #include "plan_scenario.hpp"
+#include "scan_session.hpp"
+#include "scripted_harness.hpp"
 
 namespace aimbot::tools {
-
-struct DriveScript {
-  std::vector<Eigen::Vector2d> waypoints_m;
-  int loops = 1;
-  double speed_mps = 0.3;
-  double yaw_rate_dps = 45.0;
-  double reach_radius_m = 0.10;
-};
-
-struct CameraCapture {
-  double every_m = 0.0;  // 0: no distance-triggered frames
-  int max_frames = 0;    // 0: unlimited
-  double pan_deg = 0.0;
-  double tilt_deg = 0.0;
-  bool save_frames = false;
-};
 
 struct CriterionSpec {
   std::string metric;
@@ -38,45 +35,60 @@ struct CriterionSpec {
   double threshold = 0.0;
 };
 
-// Runs the graph SLAM stack on the simulated scans and wheel odometry.
-struct SlamRun {
+// Navigation scenarios: goals drawn from the true map (reachable, with
+// clearance), handed to the robot one at a time.
+struct GoalsSpec {
   bool enabled = false;
-  bool use_odometry = true;
-  bool loop_closure = true;
+  int count = 20;
+  std::uint64_t seed = 0;          // 0: the run's seed
+  double clearance_m = 0.15;       // beyond the robot's radius
+  double min_leg_m = 2.0;          // shortest path from the previous goal
+  double timeout_per_goal_s = 120.0;
+  bool use_yaw = true;
 };
 
-// Runs AMCL in the world's ground-truth map (the saved map), fed by the
-// EKF or wheel odometry, from a known or unknown start, optionally with a
-// kidnapping (the robot is carried elsewhere without odometry noticing).
-struct LocalizationRun {
+// The robot plans scans on its map (saved or SLAM) and tours them.
+struct ScanTourSpec {
   bool enabled = false;
-  bool global_start = false;
-  std::string feed = "ekf";  // "ekf" or "odometry"
-  double kidnap_at_s = -1.0;
-  hal::Pose2 kidnap_to;
-  double kidnap_resume_waypoint = 0;  // index of the waypoint to drive to after the kidnapping
+  double settle_s = 0.3;
+  stack::planning::ScanPlanConfig config;  // the planner's keys (`aimbot plan --config`)
+};
+
+// Events the harness injects (issue 14 brings more kinds).
+struct KidnapFault {
+  double at_s = -1.0;  // <0: none
+  hal::Pose2 to;
+  int resume_waypoint = 0;
 };
 
 struct Scenario {
   std::string path;
   std::string name;
   std::string description;
+  hal::BackendKind backend = hal::BackendKind::kSim;
+  std::string log_path;  // replay
   std::string world_path;
   std::string robot_path;
   double duration_s = 600.0;
   hal::Pose2 start;
   sim::SimConfig sim;
-  DriveScript drive;
-  CameraCapture capture;
-  SlamRun slam;
-  LocalizationRun localization;
-  ReconstructionRun reconstruction;
-  std::vector<ScanStop> scan_stops;  // when given, the drive visits these instead of waypoints
-  bool scan_stops_from_plan = false; // the stops come from a scan plan on the world's grid (the saved map)
-  double scan_settle_s = 0.3;
-  PlanScenarioSpec plan;  // scan planning on the run's map (plan_scenario.hpp)
   std::vector<sim::MovingObstacle> obstacles;
+  stack::robot::RobotConfig robot;
+  bool robot_initial_pose_given = false;
+  ScriptedDrive drive;
+  CameraCapture capture;
+  std::vector<ScanStop> scripted_stops;
+  double scan_settle_s = 0.3;
+  GoalsSpec goals;
+  ScanTourSpec tour;
+  KidnapFault kidnap;
+  ReconstructionRun reconstruction;
+  PlanScenarioSpec plan;
   std::vector<CriterionSpec> criteria;
+
+  // Whether the robot program drives (else a harness or a log does).
+  bool robot_drives() const { return goals.enabled || tour.enabled; }
+  bool scripted() const { return !drive.waypoints_m.empty() || !scripted_stops.empty(); }
 };
 
 // Paths in the file are relative to the file. Throws InputError.

@@ -1,8 +1,8 @@
-// Scripted scanning at stops (the tour a scan plan gives): drive to each
-// stop, turn in place to its base yaw (when given), then for each shot point
-// the pan-tilt unit, wait for it to settle and trigger the camera. Like
-// drive_controller.hpp it steers on the pose it is given (the harness's
-// ground truth in scenarios).
+// The scripted test harness of the older scenarios. It is NOT the robot: it
+// steers the simulated base on ground truth (waypoints, or stops where it
+// points the pan-tilt unit and asks for camera frames), while the robot
+// program only senses (it maps, localizes and saves the frames it gets).
+// Navigation by the robot itself is the goals and scan_tour tasks.
 #pragma once
 
 #include <cmath>
@@ -13,80 +13,62 @@
 #include <Eigen/Core>
 
 #include "aimbot/hal/types.hpp"
-#include "drive_controller.hpp"
+#include "aimbot/sim/simulator.hpp"
 
 namespace aimbot::tools {
+
+struct ScriptedDrive {
+  std::vector<Eigen::Vector2d> waypoints_m;
+  int loops = 1;
+  double speed_mps = 0.3;
+  double yaw_rate_dps = 45.0;
+  double reach_radius_m = 0.10;
+};
+
+struct CameraCapture {
+  double every_m = 0.0;  // 0: no distance-triggered frames
+  int max_frames = 0;    // 0: unlimited
+  double pan_deg = 0.0;
+  double tilt_deg = 0.0;
+  bool save_frames = false;
+};
 
 struct ScanStop {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
   std::optional<double> yaw_rad;
-  std::vector<std::pair<double, double>> shots_deg;  // (pan, tilt); none: a waypoint passed through
-  double reach_m = 0.0;                               // 0: the scanner's reach radius
+  std::vector<std::pair<double, double>> shots_deg;  // (pan, tilt)
 };
 
-class StopScanner {
+// Turn toward the waypoint, then drive with a heading correction, slowing
+// near it so the reach radius is not overshot. Steers on the given pose.
+hal::Twist2 follow_waypoint(const hal::Pose2& pose, const Eigen::Vector2d& goal, double speed_mps, double yaw_rate_radps);
+
+class ScriptedHarness {
  public:
-  struct Step {
-    hal::Twist2 command;
-    bool trigger = false;        // take a frame now
-    std::optional<std::pair<double, double>> ptu_rad;  // command the PTU to (pan, tilt)
-  };
-
-  StopScanner(std::vector<ScanStop> stops, double speed_mps, double yaw_rate_radps, double reach_m, double settle_s)
-      : stops_(std::move(stops)), speed_(speed_mps), yaw_rate_(yaw_rate_radps), reach_(reach_m), settle_(settle_s) {}
-
-  bool done() const { return stop_ >= stops_.size(); }
-  std::size_t shots_taken() const { return shots_taken_; }
-
-  Step update(const hal::Pose2& pose, bool ptu_moving, double time_s) {
-    Step s;
-    if (done()) return s;
-    const ScanStop& stop = stops_[stop_];
-    switch (phase_) {
-      case Phase::Drive:
-        if ((stop.position_m - Eigen::Vector2d(pose.x_m, pose.y_m)).norm() < (stop.reach_m > 0 ? stop.reach_m : reach_)) {
-          phase_ = stop.yaw_rad && !stop.shots_deg.empty() ? Phase::Turn : Phase::Aim;
-        } else {
-          s.command = follow_waypoint(pose, stop.position_m, speed_, yaw_rate_);
-        }
-        break;
-      case Phase::Turn: {
-        const double e = std::remainder(*stop.yaw_rad - pose.yaw_rad, 2.0 * M_PI);
-        if (std::abs(e) < 0.5 * M_PI / 180.0) phase_ = Phase::Aim;
-        else s.command.angular_radps = std::clamp(2.0 * e, -yaw_rate_, yaw_rate_);
-        break;
-      }
-      case Phase::Aim:
-        if (shot_ >= stop.shots_deg.size()) {
-          ++stop_;
-          shot_ = 0;
-          phase_ = Phase::Drive;
-          break;
-        }
-        s.ptu_rad = std::make_pair(stop.shots_deg[shot_].first * M_PI / 180.0, stop.shots_deg[shot_].second * M_PI / 180.0);
-        phase_ = Phase::Settle;
-        settle_until_ = time_s + settle_;
-        break;
-      case Phase::Settle:
-        // The base has stopped and the PTU reached its target: no motion blur.
-        if (!ptu_moving && time_s >= settle_until_) {
-          s.trigger = true;
-          ++shots_taken_;
-          ++shot_;
-          phase_ = Phase::Aim;
-        }
-        break;
-    }
-    return s;
-  }
+  ScriptedHarness(const ScriptedDrive& drive, const CameraCapture& capture, std::vector<ScanStop> stops, double settle_s,
+                  sim::Simulator& sim);
+  // Before each backend step: commands the base and the PTU and asks for
+  // frames, on the simulator's true pose.
+  void step();
+  bool done() const { return done_; }
+  // After a kidnapping, continue from this waypoint.
+  void resume_at(std::size_t waypoint);
 
  private:
-  enum class Phase { Drive, Turn, Aim, Settle };
+  void step_waypoints(const hal::Pose2& pose);
+  void step_stops(const hal::Pose2& pose);
+  ScriptedDrive drive_;
+  CameraCapture capture_;
   std::vector<ScanStop> stops_;
-  double speed_, yaw_rate_, reach_, settle_;
-  std::size_t stop_ = 0, shot_ = 0, shots_taken_ = 0;
-  Phase phase_ = Phase::Drive;
-  double settle_until_ = 0.0;
+  double settle_s_;
+  sim::Simulator& sim_;
+  std::size_t waypoint_ = 0, stop_ = 0, shot_ = 0;
+  int loop_ = 0;
+  bool done_ = false;
+  double next_capture_m_ = 0.0;
+  int captured_ = 0;
+  enum class Phase { kDrive, kTurn, kAim, kSettle } phase_ = Phase::kDrive;
+  double settle_until_s_ = 0.0;
 };
 
 }  // namespace aimbot::tools

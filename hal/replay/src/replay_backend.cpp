@@ -9,6 +9,11 @@ ReplayBackend::ReplayBackend(io::LaserLog log) : log_(std::move(log)) {}
 ReplayBackend ReplayBackend::open(const std::string& path) { return ReplayBackend(io::read_laser_log(path)); }
 
 bool ReplayBackend::advance() {
+  // The stamp contract: time never goes back (nor is it NaN).
+  while (next_ < log_.records.size() && next_ > 0 && !(log_.records[next_].scan.stamp >= now_)) {
+    ++dropped_;
+    ++next_;
+  }
   if (next_ >= log_.records.size()) return false;
   now_ = log_.records[next_].scan.stamp;
   scan_pending_ = true;

@@ -148,7 +148,7 @@ RefinementOutput refine_poses(const std::vector<hal::PointCloud>& clouds, const 
       out.loop_edges += !consecutive;
     }
   }
-  if (o.pose_prior == "absolute") {
+  if (o.pose_prior == PosePrior::kAbsolute) {
     const int anchor = graph.add_node(Eigen::Isometry3d::Identity(), true);  // the map frame
     for (int i = 0; i < n; ++i)
       if (const auto& e = estimates[static_cast<std::size_t>(i)])

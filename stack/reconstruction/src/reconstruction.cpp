@@ -144,7 +144,7 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
       if (!scans[0].has_pose) rep.note = "no pose estimate: the model frame is this scan's";
     } else {
       Eigen::Isometry3d seed = T[i - 1];
-      if (o.pose_prior == "absolute" && scans[i].has_pose)
+      if (o.pose_prior == PosePrior::kAbsolute && scans[i].has_pose)
         seed = scans[i].T_world_camera_estimate;
       else if (scans[i].has_pose && scans[i - 1].has_pose)
         seed = T[i - 1] * scans[i - 1].T_world_camera_estimate.inverse() * scans[i].T_world_camera_estimate;
@@ -157,7 +157,7 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
         rep.fell_back = true;
         rep.note = "empty after filtering: kept the pose estimate";
       } else {
-        if (o.target == "previous") {
+        if (o.target == RegistrationTarget::kPrevious) {
           // In the previous scan's frame, against its prepared target.
           const Eigen::Isometry3d prior = T[i - 1].inverse() * seed;
           rep.registration = register_clouds(coarse[i], targets[i - 1], prior, o.registration);
@@ -202,7 +202,7 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
       }
     }
     result.fallbacks += rep.fell_back;
-    if (o.target != "previous") {
+    if (o.target != RegistrationTarget::kPrevious) {
       append(model, transformed(coarse[i], T[i]));
       model = voxel_downsample(model, o.registration.voxel_m);
     }
@@ -217,7 +217,7 @@ ReconstructionResult reconstruct(const std::vector<Scan>& scans, const Reconstru
     std::vector<std::optional<Eigen::Isometry3d>> estimates(n);
     for (std::size_t i = 0; i < n; ++i)
       if (scans[i].has_pose) estimates[i] = scans[i].T_world_camera_estimate;
-    const detail::RefinementOutput r = detail::refine_poses(coarse, targets, normals, T, accepted, estimates, o.target == "previous", o);
+    const detail::RefinementOutput r = detail::refine_poses(coarse, targets, normals, T, accepted, estimates, o.target == RegistrationTarget::kPrevious, o);
     T = r.T_world_camera;
     pairs = r.registered_pairs;
     result.pair_candidates = r.candidates;

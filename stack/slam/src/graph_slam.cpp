@@ -171,6 +171,7 @@ void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, cons
   last_keyframe_ = node;
   rec.keyframe = node;
   rec.T_key_scan = hal::Pose2{};
+  rec.is_keyframe = true;
 
   // Submaps: start a new one when none is active or the newest is half full.
   if (active_.empty() || submaps_[static_cast<std::size_t>(active_.back())]->keyframes >= options_.keyframes_per_submap / 2) {
@@ -280,6 +281,17 @@ std::vector<hal::StampedPose> GraphSlam::trajectory() const {
     out.push_back(sp);
   }
   return out;
+}
+
+hal::OccupancyGrid GraphSlam::keyframe_map() const {
+  ProbabilityGrid grid(options_.map_resolution_m);
+  for (std::size_t k = 0; k < scans_.size(); ++k) {
+    const ScanRecord& r = scans_[k];
+    if (!r.is_keyframe) continue;
+    const hal::Pose2 p = scan_pose(k);
+    grid.insert(Eigen::Vector2d(p.x_m, p.y_m), transformed(p, r.points), transformed(p, r.no_returns));
+  }
+  return grid.to_occupancy_grid();
 }
 
 hal::OccupancyGrid GraphSlam::map() const {

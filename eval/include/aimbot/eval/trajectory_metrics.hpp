@@ -90,4 +90,11 @@ struct DriftResult {
 };
 DriftResult drift_percent(const MatchedTrajectories& m);
 
+// Position error without alignment (both trajectories in one frame, e.g. a
+// localization estimate in the world's map): RMSE, maximum and last.
+struct PositionErrors {
+  double rmse_m = 0.0, max_m = 0.0, final_m = 0.0;
+};
+PositionErrors position_errors(const MatchedTrajectories& m);
+
 }  // namespace aimbot::eval

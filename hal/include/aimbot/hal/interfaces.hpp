@@ -1,10 +1,12 @@
 // Role interfaces the stack talks to. Each backend (sim, replay, real)
 // implements them; the stack never knows which one it has.
 //
-// Contract shared by all: calls are made from one thread; `latest()`-style
-// reads return the newest reading and a flag telling whether it is new since
-// the last read, so a consumer running slower than a sensor drops readings
-// instead of queueing them. Readers never block.
+// Contract shared by all: calls are made from one thread; `take_*()` reads
+// return the newest reading not yet taken (nullopt when none arrived since
+// the last call), so a consumer running slower than a sensor drops readings
+// instead of queueing them. Readers never block. Every stamp is on the
+// backend's Clock (see hal::Stamp). Time moves only when the backend
+// advances (hal::Backend); nothing the robot program calls advances it.
 #pragma once
 
 #include <optional>
@@ -16,7 +18,7 @@ namespace aimbot::hal {
 class Clock {
  public:
   virtual ~Clock() = default;
-  // Seconds since the run began (simulated time in the simulator).
+  // The backend's time (hal::Stamp): simulated, a log's, or the robot's.
   virtual Stamp now() const = 0;
 };
 
@@ -40,6 +42,12 @@ class RgbdCamera {
  public:
   virtual ~RgbdCamera() = default;
   virtual CameraIntrinsics intrinsics() const = 0;
+  // Asks for one frame of the scene as it is from now on (after the PTU and
+  // the base settled: the caller waits for that). It arrives through
+  // take_frame() with a stamp >= now(), after the backend advanced; a camera
+  // that streams anyway delivers its next frame. Requests do not queue: a
+  // second request before the frame arrived is the same request.
+  virtual void request_capture() = 0;
   // The newest frame, or nullopt when none arrived since the last call.
   virtual std::optional<RgbdFrame> take_frame() = 0;
 };

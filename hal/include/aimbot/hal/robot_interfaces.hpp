@@ -1,6 +1,6 @@
-// The HAL seam: what one backend hands the stack. `sim` (the simulator) is
-// built now; `replay` (recorded logs) and `real` (drivers) plug in here later,
-// and the stack, given a RobotInterfaces, cannot tell which it has.
+// The HAL seam: what one backend (hal::Backend) hands the stack: `sim` (the
+// simulator), `replay` (recorded logs), later `real` (drivers). The stack,
+// given a RobotInterfaces, cannot tell which it has.
 // Pointers are non-owning; the backend outlives every user. A backend
 // without a sensor leaves its pointer null.
 #pragma once
@@ -21,13 +21,13 @@ struct RobotInterfaces {
   Odometry* odometry = nullptr;  // integrated odometry (replay of recorded logs)
 };
 
-enum class Backend { kSim, kReplay, kReal };
+enum class BackendKind { kSim, kReplay, kReal };
 
 // Names as written in config files: "sim", "replay", "real".
-inline bool parse_backend(const std::string& name, Backend* out) {
-  if (name == "sim") *out = Backend::kSim;
-  else if (name == "replay") *out = Backend::kReplay;
-  else if (name == "real") *out = Backend::kReal;
+inline bool parse_backend(const std::string& name, BackendKind* out) {
+  if (name == "sim") *out = BackendKind::kSim;
+  else if (name == "replay") *out = BackendKind::kReplay;
+  else if (name == "real") *out = BackendKind::kReal;
   else return false;
   return true;
 }

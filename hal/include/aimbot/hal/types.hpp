@@ -13,7 +13,11 @@
 
 namespace aimbot::hal {
 
-// Time since the start of the run, in seconds. Backends keep it monotonic.
+// Seconds on the backend's clock. One contract for every backend: Clock::now()
+// and every reading's stamp share one timebase, which never goes backwards
+// (a backend drops a reading that would). Its zero is the backend's: the
+// start of a simulated run, a log's own epoch (so results keep the log's
+// stamps), the robot computer's monotonic clock. Consumers use differences.
 using Stamp = double;
 
 // A planar pose: position in metres and heading in radians (CCW, REP-103).

@@ -4,22 +4,20 @@
 // same with its "unused parameter" check.
 #pragma once
 
+// The YAML library stays in checked_yaml.cpp: callers see only this class.
+#include <initializer_list>
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
-namespace aimbot::tools {
+namespace aimbot::io {
 
 class CheckedYaml {
  public:
   // Parses a file; throws InputError("FILE: line N: ...") on syntax errors.
   static CheckedYaml load_file(const std::string& path);
-
-  // A mapping node; `path` is its key path for messages ("sensors.lidar").
-  CheckedYaml(std::string file, YAML::Node node, std::string path);
 
   bool has(const std::string& key) const;
   CheckedYaml child(const std::string& key) const;  // must be a mapping
@@ -33,19 +31,40 @@ class CheckedYaml {
   // A list of [x, y] pairs.
   std::vector<std::pair<double, double>> points(const std::string& key) const;
   std::vector<std::string> strings(const std::string& key) const;  // a list of scalars
+  // One of the named values (a mode given as a word): InputError listing
+  // the names otherwise.
+  template <typename E>
+  E choice(const std::string& key, E fallback, std::initializer_list<std::pair<const char*, E>> names) const {
+    if (!has(key)) {
+      string(key, "");
+      return fallback;
+    }
+    const std::string v = string(key);
+    std::string all;
+    for (const auto& [name, value] : names) {
+      if (v == name) return value;
+      all += (all.empty() ? "" : ", ") + std::string(name);
+    }
+    throw_bad_choice(key, v, all);
+  }
 
   // Throws if any key of this mapping or of a child obtained from it was not read.
   void reject_unknown_keys() const;
   const std::string& file() const { return file_; }
   std::string where(const std::string& key) const;
 
+ public:
+  struct Node;  // holds the yaml-cpp node (opaque outside checked_yaml.cpp)
+
  private:
-  YAML::Node get(const std::string& key) const;
+  CheckedYaml(std::string file, std::shared_ptr<const Node> node, std::string path);
+  std::shared_ptr<const Node> get(const std::string& key) const;
+  [[noreturn]] void throw_bad_choice(const std::string& key, const std::string& value, const std::string& names) const;
   std::string file_;
-  YAML::Node node_;
+  std::shared_ptr<const Node> node_;
   std::string path_;
   std::shared_ptr<std::set<std::string>> used_;        // keys read at this level
   std::shared_ptr<std::vector<CheckedYaml>> children_;  // children handed out
 };
 
-}  // namespace aimbot::tools
+}  // namespace aimbot::io

@@ -20,6 +20,11 @@ namespace aimbot::sim {
 // (-1). The rest is free (0). The grid covers the visuals' extent + margin.
 hal::OccupancyGrid occupancy_slice(const Scene& scene, double height_m, double resolution_m, double margin_m = 0.5);
 
+// What the robot's body (a vertical prism from z_min_m to z_max_m) can hit:
+// the cell-wise maximum of slices every 0.04 m in that band (a table top the
+// LiDAR's slice passes under is occupied here). Same grid as occupancy_slice.
+hal::OccupancyGrid body_obstacles(const Scene& scene, double z_min_m, double z_max_m, double resolution_m, double margin_m = 0.5);
+
 struct SurfacePoint {
   Eigen::Vector3f position_m;
   Eigen::Vector3f normal;     // unit, outward

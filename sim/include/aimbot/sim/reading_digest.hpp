@@ -1,5 +1,7 @@
-// A running FNV-1a (64-bit) hash over every reading a run produced: two runs
-// with the same seed must give the same digest (bit-identical readings).
+// A running FNV-1a-style (64-bit) hash over every reading the simulator
+// produced, eight bytes at a step (frames are 1.5 MB each):
+// two runs with the same seed and the same commands give the same digest
+// (bit-identical readings).
 #pragma once
 
 #include <cstdint>
@@ -7,16 +9,19 @@
 
 #include "aimbot/hal/types.hpp"
 
-namespace aimbot::tools {
+namespace aimbot::sim {
 
-class SensorDigest {
+class ReadingDigest {
  public:
   void add_bytes(const void* data, std::size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) {
-      h_ ^= p[i];
-      h_ *= 0x100000001B3ull;
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      h_ = (h_ ^ w) * 0x100000001B3ull;
     }
+    for (; i < n; ++i) h_ = (h_ ^ p[i]) * 0x100000001B3ull;
   }
   template <typename T>
   void add_pod(const T& v) { add_bytes(&v, sizeof(T)); }
@@ -43,4 +48,4 @@ class SensorDigest {
   std::uint64_t h_ = 0xCBF29CE484222325ull;
 };
 
-}  // namespace aimbot::tools
+}  // namespace aimbot::sim

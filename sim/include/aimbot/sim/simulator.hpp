@@ -12,10 +12,12 @@
 #include <optional>
 #include <vector>
 
+#include "aimbot/hal/backend.hpp"
 #include "aimbot/hal/interfaces.hpp"
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/hal/robot_interfaces.hpp"
 #include "aimbot/sim/physics.hpp"
+#include "aimbot/sim/reading_digest.hpp"
 #include "aimbot/sim/scene.hpp"
 #include "aimbot/sim/sensors.hpp"
 #include "aimbot/sim/world.hpp"
@@ -25,23 +27,29 @@ namespace aimbot::sim {
 struct SimConfig {
   std::uint64_t seed = 1;
   double physics_rate_hz = 500.0;
-  double camera_rate_hz = 0.0;  // 0: frames only on trigger_camera()
+  double camera_rate_hz = 0.0;  // 0: frames only on RgbdCamera::request_capture()
   LidarConfig lidar;
   CameraConfig camera;
   ImuConfig imu;
   DriveConfig drive;
 };
 
-class Simulator {
+// The sim backend: advance() is one physics step.
+class Simulator : public hal::Backend {
  public:
   Simulator(const World& world, const hal::RobotDescription& robot, const SimConfig& config, const hal::Pose2& start,
             const std::vector<MovingObstacle>& obstacles = {});
-  ~Simulator();
+  ~Simulator() override;
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  // One physics step of 1/physics_rate_hz; sensors due at the new time fire.
+  // One physics step of 1/physics_rate_hz; sensors due at the new time fire
+  // (and a requested camera frame is rendered).
   void step();
+  bool advance() override {
+    step();
+    return true;
+  }
   // Steps until time() >= t_s.
   void run_until(double t_s);
   double time() const { return static_cast<double>(step_index_) * dt_s_; }
@@ -52,9 +60,6 @@ class Simulator {
   // so odometry does not see it: a kidnapping).
   void teleport(const hal::Pose2& pose) { base_.teleport(pose); }
 
-  // Renders a camera frame at the current state (delivered via camera()).
-  void trigger_camera();
-
   hal::Clock& clock();
   hal::DriveBase& drive_base();
   hal::LaserScanner& laser();
@@ -62,7 +67,7 @@ class Simulator {
   hal::Imu& imu();
   hal::PanTilt& pan_tilt();
   // All of the above, as the stack receives them.
-  hal::RobotInterfaces interfaces();
+  hal::RobotInterfaces interfaces() override;
 
   // --- ground truth, evaluation only ---
   hal::Pose2 true_pose() const { return base_.pose(); }
@@ -71,6 +76,13 @@ class Simulator {
   // Optical frame at the moment the last frame was rendered.
   const Eigen::Isometry3d& true_T_world_camera_at_last_frame() const { return T_world_camera_last_frame_; }
   int collisions() const { return base_.collision_count(); }
+  // Collisions with shapes wholly above the LiDAR's plane (table tops).
+  int overhang_collisions() const { return base_.overhang_collision_count(); }
+  // The last frame rendered (a copy, kept after the robot took it), and the
+  // digest of every reading produced so far.
+  const std::optional<hal::RgbdFrame>& last_rendered_frame() const { return rendered_; }
+  std::uint64_t reading_digest() const { return digest_.value(); }
+  const std::vector<Eigen::Vector2d>& obstacle_positions() const { return obstacle_at_m_; }
   double contact_time_s() const { return base_.contact_time_s(); }
   double true_distance_m() const { return distance_m_; }
   const ColourGains& last_colour_gains() const { return last_gains_; }
@@ -84,12 +96,18 @@ class Simulator {
  private:
   friend struct Views;
   void update_obstacles_in_scene();
+  void walk_obstacles();
   void fire_sensors();
+  void render_frame();
 
   World world_;
   hal::RobotDescription robot_;
   SimConfig config_;
   std::vector<MovingObstacle> obstacles_;
+  std::vector<double> walk_s_;                   // each obstacle's walking time
+  std::vector<double> walk_direction_;           // +1 forward along its path, -1 back
+  std::vector<double> waited_s_;                 // how long it has been yielding
+  std::vector<Eigen::Vector2d> obstacle_at_m_;   // and where that puts it
   Scene scene_;
   BaseDynamics base_;
   LidarModel lidar_;
@@ -112,6 +130,9 @@ class Simulator {
   std::optional<hal::LaserScan> scan_;
   std::optional<hal::RgbdFrame> frame_;
   std::optional<hal::ImuSample> imu_sample_;
+  std::optional<hal::RgbdFrame> rendered_;
+  bool capture_requested_ = false;
+  ReadingDigest digest_;
   ColourGains last_gains_;
   std::size_t scans_taken_ = 0, frames_taken_ = 0;
   Eigen::Isometry3d T_world_camera_last_frame_ = Eigen::Isometry3d::Identity();

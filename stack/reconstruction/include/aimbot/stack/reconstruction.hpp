@@ -36,6 +36,12 @@ struct Scan {
   bool has_pose = true;   // false: no estimate; the previous scan's pose seeds it
 };
 
+// What each scan is registered against: the model so far, or the previous
+// scan (frame to frame).
+enum class RegistrationTarget { kModel, kPrevious };
+// How the pose estimates enter (see ReconstructionOptions::pose_prior).
+enum class PosePrior { kRelative, kAbsolute };
+
 struct ReconstructionOptions {
   // Method, voxel_m (registration scale), checks. No multi-start search: the
   // pose estimate seeds every pair, so a pair that fails from it has too
@@ -56,7 +62,7 @@ struct ReconstructionOptions {
     return r;
   }();
   bool register_scans = true;        // false: the pose estimates as they are
-  std::string target = "model";      // "model": against the model so far; "previous": frame to frame
+  RegistrationTarget target = RegistrationTarget::kModel;
   int reregister_every = 0;          // >0: every k-th scan also against the scan k back (paper's remedy)
   // Depth noise grows as z^2 (1.35 cm at 3 m, 2.4 cm at 4 m for the Xtion):
   // registration uses everything up to max_range_m (more structure), the
@@ -75,7 +81,7 @@ struct ReconstructionOptions {
   // "absolute" (a SLAM pose in a consistent map: each scan is seeded by its
   // own estimate, and the pose graph keeps every scan near it within
   // prior_sigma_m / prior_sigma_deg, so no error of the first scan spreads).
-  std::string pose_prior = "relative";
+  PosePrior pose_prior = PosePrior::kRelative;
   double prior_sigma_m = 0.02;
   double prior_sigma_deg = 1.0;
   bool refine = true;

@@ -97,6 +97,11 @@ class GraphSlam {
   // One pose per accepted scan (map frame, base), in input order.
   std::vector<hal::StampedPose> trajectory() const;
   hal::OccupancyGrid map() const;
+  // The map from the keyframes' scans only (one scan per keyframe_distance_m
+  // or keyframe_angle_rad of motion): what a robot navigating live refreshes
+  // every few seconds, at a fraction of map()'s cost. Empty before the first
+  // keyframe.
+  hal::OccupancyGrid keyframe_map() const;
   const GraphSlamStats& stats() const { return stats_; }
   hal::Pose2 current_pose() const { return last_pose_; }
 
@@ -106,6 +111,7 @@ class GraphSlam {
     hal::Stamp stamp;
     int keyframe;            // node this scan hangs off
     hal::Pose2 T_key_scan;   // its pose relative to that node
+    bool is_keyframe = false;
     std::vector<Eigen::Vector2d> points;      // base frame
     std::vector<Eigen::Vector2d> no_returns;  // base frame, at max range
     hal::LaserScan scan;                      // kept for the scan graph only

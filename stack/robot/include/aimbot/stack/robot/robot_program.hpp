@@ -1,0 +1,116 @@
+// The robot program: the one object that runs the robot, on every backend.
+// Given the backend's role interfaces, the robot description and its
+// configuration, it is ticked after each backend advance and, on the
+// backend's clock, reads the sensors, runs odometry and localization (wheel
+// odometry, SLAM or AMCL), keeps the global and local costmaps, and when it
+// has a task (a navigation goal, a scan tour) drives the base and points the
+// pan-tilt unit through the HAL. It never sees ground truth, the simulator or
+// the evaluation; observers may read its estimates, it never reads them.
+//
+// Rates: sensors every tick; the navigator and controller every
+// control_period_s; global costmap inflation every global_costmap_period_s;
+// the SLAM map into the global costmap every map_refresh_period_s.
+// Failure: bad configuration throws InputError/LogicError at construction;
+// at run time nothing throws on data: navigation ends in typed failures.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aimbot/hal/robot_description.hpp"
+#include "aimbot/hal/robot_interfaces.hpp"
+#include "aimbot/stack/costmap/layered_costmap.hpp"
+#include "aimbot/stack/navigation/navigator.hpp"
+#include "aimbot/stack/robot/localizer.hpp"
+#include "aimbot/stack/robot/robot_config.hpp"
+#include "aimbot/stack/robot/scan_tour.hpp"
+#include "aimbot/stack/wheel_odometry.hpp"
+
+namespace aimbot::stack::robot {
+
+class RobotProgram : private RobotActions {
+ public:
+  // `saved_map` (map frame) is required for AMCL and seeds the global costmap.
+  RobotProgram(const hal::RobotInterfaces& io, const hal::RobotDescription& robot, const RobotConfig& config,
+               const std::optional<hal::OccupancyGrid>& saved_map = std::nullopt);
+  ~RobotProgram() override;
+  RobotProgram(const RobotProgram&) = delete;
+  RobotProgram& operator=(const RobotProgram&) = delete;
+
+  // Once after every backend advance.
+  void tick();
+  // At the end of a run: the base stopped, SLAM's final optimization.
+  void finish();
+
+  // --- tasks ---
+  void navigate_to(const navigation::NavGoal& goal) override;
+  void cancel_navigation();
+  // Visits the stops (map frame) and saves the planned shots as scans.
+  void start_scan_tour(std::vector<ScanStop> stops, double settle_s = 0.3);
+  // Plans scans on the robot's current map (saved or SLAM) from where it
+  // stands and, when the plan is usable, starts touring it.
+  planning::ScanPlan plan_scan_tour(planning::ScanPlanConfig config, double settle_s = 0.3);
+  bool scan_tour_done() const { return !tour_ || tour_->done(); }
+  // Turns in place once (three 120 degree turns) so the first scans map the
+  // robot's surroundings: what it plans a tour on when it has no map yet.
+  void survey_surroundings() { survey_turns_left_ = 3; }
+  bool surveying() const { return survey_turns_left_ > 0 || (survey_started_ && navigator_.status() == navigation::NavStatus::kActive); }
+  const ScanTour* scan_tour() const { return tour_ ? &*tour_ : nullptr; }
+  // The next camera frame is saved as a scan (ScanSaving::kRequested).
+  void capture_scan() override;
+
+  // --- what observers may read ---
+  hal::Stamp now() const override { return io_.clock->now(); }
+  hal::Pose2 T_map_base() const { return localizer_.T_map_base(); }
+  hal::Pose2 T_odom_base() const { return localizer_.T_odom_base(); }
+  hal::Pose2 wheel_odometry() const { return wheel_pose_; }
+  bool localized() const { return localizer_.localized(); }
+  bool converged() const { return localizer_.converged(); }
+  const Localizer& localizer() const { return localizer_; }
+  const navigation::Navigator& navigator() const { return navigator_; }
+  navigation::NavStatus navigation_status() const override { return navigator_.status(); }
+  std::string navigation_message() const override;
+  const costmap::GlobalCostmap& global_costmap() const { return global_; }
+  const costmap::LocalCostmap& local_costmap() const { return local_; }
+  std::size_t scans_saved() const { return scans_saved_; }
+  // The map the robot navigates in (saved, or its SLAM map), map frame.
+  std::optional<hal::OccupancyGrid> current_map() const;
+  hal::Twist2 last_command() const { return command_; }
+
+ private:
+  void read_sensors();
+  void control();
+  void refresh_slam_map();
+  void save_scan(const hal::RgbdFrame& frame);
+  void point_camera(double pan_rad, double tilt_rad) override;
+  bool camera_still() const override;
+  bool capture_pending() const override { return capture_requested_; }
+  Eigen::Isometry3d T_3d(const hal::Pose2& p) const;
+
+  hal::RobotInterfaces io_;
+  hal::RobotDescription robot_;
+  RobotConfig config_;
+  hal::Pose2 T_base_laser_;
+  WheelOdometry wheel_odometry_;
+  hal::Pose2 wheel_pose_;
+  Localizer localizer_;
+  std::optional<hal::OccupancyGrid> saved_map_;
+  costmap::GlobalCostmap global_;
+  costmap::LocalCostmap local_;
+  navigation::Navigator navigator_;
+  std::optional<ScanTour> tour_;
+  int survey_turns_left_ = 0;
+  bool survey_started_ = false;
+  hal::Twist2 command_;
+  hal::Stamp last_scan_s_ = -1e9, next_control_s_ = 0.0, last_global_update_s_ = -1e9, last_map_refresh_s_ = -1e9;
+  bool started_ = false;
+  bool capture_requested_ = false, ptu_commanded_ = false;
+  hal::Stamp last_moved_s_ = -1e9;
+  hal::Stamp capture_requested_at_s_ = 0.0;
+  double pan_target_rad_ = 0.0, tilt_target_rad_ = 0.0;
+  std::size_t scans_saved_ = 0;
+};
+
+}  // namespace aimbot::stack::robot

@@ -1,0 +1,73 @@
+// The scan tour task: drive to each stop of a scan plan with the navigator,
+// turn the base to each shot's heading, point the pan-tilt unit, wait for it
+// to settle and save a scan. A stop the navigator cannot reach is skipped and
+// counted (its reason kept); the tour never waits for ever.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "aimbot/hal/types.hpp"
+#include "aimbot/stack/navigation/navigator.hpp"
+#include "aimbot/stack/planning/scan_plan.hpp"
+
+namespace aimbot::stack::robot {
+
+struct ScanShot {
+  double base_yaw_rad = 0.0;  // map frame
+  double pan_rad = 0.0;
+  double tilt_rad = 0.0;
+};
+
+struct ScanStop {
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  // map frame
+  std::vector<ScanShot> shots;
+};
+
+// One stop per planned goal, its shots in the planner's order.
+std::vector<ScanStop> stops_from_plan(const planning::ScanPlan& plan);
+
+// What the tour may ask of the robot (the robot program implements it).
+class RobotActions {
+ public:
+  virtual ~RobotActions() = default;
+  virtual hal::Stamp now() const = 0;
+  virtual void navigate_to(const navigation::NavGoal& goal) = 0;
+  virtual navigation::NavStatus navigation_status() const = 0;
+  virtual std::string navigation_message() const = 0;
+  virtual void point_camera(double pan_rad, double tilt_rad) = 0;
+  virtual bool camera_still() const = 0;  // the PTU reached its target and the base stands
+  virtual void capture_scan() = 0;        // the next frame is saved as a scan
+  virtual bool capture_pending() const = 0;
+};
+
+struct ScanTourStats {
+  int stops = 0, stops_reached = 0, stops_skipped = 0, shots_taken = 0;
+  std::vector<std::string> skipped;  // "stop i: reason"
+};
+
+class ScanTour {
+ public:
+  ScanTour(std::vector<ScanStop> stops, double settle_s);
+  // One control period.
+  void step(RobotActions& robot);
+  bool done() const { return stop_ >= stops_.size(); }
+  // True while the tour points the camera itself (the robot program then
+  // does not point it for driving).
+  bool aiming() const { return phase_ == Phase::kAim || phase_ == Phase::kSettle || phase_ == Phase::kCapture; }
+  const ScanTourStats& stats() const { return stats_; }
+
+ private:
+  enum class Phase { kStart, kDrive, kTurn, kAim, kSettle, kCapture };
+  void next_stop();
+  std::vector<ScanStop> stops_;
+  double settle_s_;
+  std::size_t stop_ = 0, shot_ = 0;
+  Phase phase_ = Phase::kStart;
+  hal::Stamp settle_from_s_ = 0.0;
+  ScanTourStats stats_;
+};
+
+}  // namespace aimbot::stack::robot

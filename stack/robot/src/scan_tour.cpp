@@ -1,0 +1,91 @@
+#include "aimbot/stack/robot/scan_tour.hpp"
+
+#include <cmath>
+
+namespace aimbot::stack::robot {
+
+std::vector<ScanStop> stops_from_plan(const planning::ScanPlan& plan) {
+  std::vector<ScanStop> stops;
+  for (const planning::PlannedGoal& g : plan.goals) {
+    ScanStop s;
+    s.position_m = g.position_m;
+    for (const planning::Shot& shot : g.shots) s.shots.push_back({shot.base_yaw_rad, shot.pan_rad, shot.tilt_rad});
+    if (!s.shots.empty()) stops.push_back(std::move(s));
+  }
+  return stops;
+}
+
+ScanTour::ScanTour(std::vector<ScanStop> stops, double settle_s) : stops_(std::move(stops)), settle_s_(settle_s) {
+  stats_.stops = static_cast<int>(stops_.size());
+}
+
+void ScanTour::next_stop() {
+  ++stop_;
+  shot_ = 0;
+  phase_ = Phase::kStart;
+}
+
+void ScanTour::step(RobotActions& robot) {
+  using navigation::NavStatus;
+  if (done()) return;
+  const ScanStop& stop = stops_[stop_];
+  const ScanShot& shot = stop.shots[shot_];
+  switch (phase_) {
+    case Phase::kStart:
+      robot.navigate_to({{stop.position_m.x(), stop.position_m.y(), shot.base_yaw_rad}, true});
+      phase_ = Phase::kDrive;
+      break;
+    case Phase::kDrive:
+    case Phase::kTurn: {
+      const NavStatus s = robot.navigation_status();
+      if (s == NavStatus::kActive) break;
+      if (s == NavStatus::kSucceeded) {
+        if (phase_ == Phase::kDrive) ++stats_.stops_reached;
+        robot.point_camera(shot.pan_rad, shot.tilt_rad);
+        settle_from_s_ = robot.now();
+        phase_ = Phase::kAim;
+      } else if (phase_ == Phase::kDrive) {
+        ++stats_.stops_skipped;
+        stats_.skipped.push_back("stop " + std::to_string(stop_) + ": " + robot.navigation_message());
+        next_stop();
+      } else {
+        // Could not turn to this shot's heading: take the others.
+        if (++shot_ >= stop.shots.size()) next_stop();
+        else phase_ = Phase::kAim;
+      }
+      break;
+    }
+    case Phase::kAim:
+      robot.point_camera(shot.pan_rad, shot.tilt_rad);
+      settle_from_s_ = robot.now();
+      phase_ = Phase::kSettle;
+      break;
+    case Phase::kSettle:
+      // No motion blur: the PTU at its angles and the base standing still.
+      if (robot.camera_still() && robot.now() - settle_from_s_ >= settle_s_) {
+        robot.capture_scan();
+        phase_ = Phase::kCapture;
+      }
+      break;
+    case Phase::kCapture:
+      if (robot.capture_pending()) break;
+      ++stats_.shots_taken;
+      if (++shot_ >= stop.shots.size()) {
+        next_stop();
+        break;
+      }
+      {
+        const ScanShot& next = stop.shots[shot_];
+        // A new base heading: turn in place (the navigator aligns at the goal).
+        if (std::abs(std::remainder(next.base_yaw_rad - shot.base_yaw_rad, 2.0 * M_PI)) > 1e-3) {
+          robot.navigate_to({{stop.position_m.x(), stop.position_m.y(), next.base_yaw_rad}, true});
+          phase_ = Phase::kTurn;
+        } else {
+          phase_ = Phase::kAim;
+        }
+      }
+      break;
+  }
+}
+
+}  // namespace aimbot::stack::robot

@@ -1,0 +1,27 @@
+// The one place a backend is chosen (the scenario's `backend:` key): the
+// simulator for `sim`, a recorded log for `replay`; `real` (the drivers) is
+// refused until they exist. The runner hands `backend->interfaces()` to the
+// robot program and advances `backend`; ground truth is reachable only
+// through `sim`, which the robot program never sees.
+#pragma once
+
+#include <memory>
+
+#include "aimbot/hal/backend.hpp"
+#include "aimbot/hal/replay_backend.hpp"
+#include "aimbot/sim/simulator.hpp"
+#include "scenario.hpp"
+
+namespace aimbot::tools {
+
+struct BackendHandle {
+  std::unique_ptr<hal::Backend> backend;
+  sim::Simulator* sim = nullptr;          // set for the sim backend (evaluation only)
+  hal::ReplayBackend* replay = nullptr;   // set for the replay backend
+  std::unique_ptr<sim::World> world;      // kept alive for the simulator
+};
+
+// Throws InputError for a backend that cannot be built (a bad world or log).
+BackendHandle make_backend(const Scenario& scenario, const hal::RobotDescription& robot, std::uint64_t seed);
+
+}  // namespace aimbot::tools

@@ -1,0 +1,39 @@
+#include "observer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "aimbot/io/tum.hpp"
+
+namespace aimbot::tools {
+
+Observer::Observer(const sim::Simulator& sim, const stack::robot::RobotProgram& robot, bool score_localization)
+    : sim_(sim), robot_(robot), score_localization_(score_localization),
+      log_every_steps_(std::max<std::int64_t>(1, std::llround(0.1 / sim.dt_s()))) {
+  log();
+}
+
+void Observer::log() {
+  truth_.push_back({sim_.time(), sim_.true_T_world_base()});
+  wheel_.push_back(io::pose2_to_stamped(sim_.time(), robot_.wheel_odometry()));
+  estimate_.push_back(io::pose2_to_stamped(sim_.time(), robot_.T_map_base()));
+}
+
+void Observer::observe() {
+  scan_saved_now_ = robot_.scans_saved() != scans_saved_;
+  scans_saved_ = robot_.scans_saved();
+  if (score_localization_ && sim_.scans_taken() != scans_seen_) {
+    // The robot processed this scan in the tick just done.
+    localization_.add(robot_.T_map_base(), robot_.converged(), sim_.true_pose(), sim_.true_distance_m());
+  }
+  scans_seen_ = sim_.scans_taken();
+  if (sim_.frames_taken() != frames_seen_) {
+    frames_seen_ = sim_.frames_taken();
+    camera_truth_.push_back({sim_.last_rendered_frame()->stamp, sim_.true_T_world_camera_at_last_frame()});
+  }
+  if (sim_.step_index() % log_every_steps_ == 0) log();
+}
+
+void Observer::close() { log(); }
+
+}  // namespace aimbot::tools

@@ -1,0 +1,48 @@
+// The observer of a simulated run: it reads the simulator's ground truth and
+// the robot program's public estimates, and records both for scoring. The
+// robot never reads it. Logged at 10 Hz of simulated time (truth, wheel
+// odometry, the robot's map pose); localization scored at every scan.
+#pragma once
+
+#include <vector>
+
+#include "aimbot/eval/localization_metrics.hpp"
+#include "aimbot/hal/types.hpp"
+#include "aimbot/sim/simulator.hpp"
+#include "aimbot/stack/robot/robot_program.hpp"
+
+namespace aimbot::tools {
+
+class Observer {
+ public:
+  Observer(const sim::Simulator& sim, const stack::robot::RobotProgram& robot, bool score_localization);
+  // After every backend advance and robot tick.
+  void observe();
+  // The last log entry, at the end of the run.
+  void close();
+  void kidnapped() { localization_.kidnapped(sim_.true_distance_m()); }
+
+  const std::vector<hal::StampedPose>& truth() const { return truth_; }
+  const std::vector<hal::StampedPose>& wheel_odometry() const { return wheel_; }
+  const std::vector<hal::StampedPose>& robot_map_poses() const { return estimate_; }
+  // The true optical frame of every rendered camera frame.
+  const std::vector<hal::StampedPose>& camera_truth() const { return camera_truth_; }
+  const eval::LocalizationScore& localization() const { return localization_; }
+  bool scored_localization() const { return score_localization_; }
+  // True when the robot saved a scan in the last tick (the frame the
+  // simulator rendered last is that scan).
+  bool scan_saved_now() const { return scan_saved_now_; }
+
+ private:
+  void log();
+  const sim::Simulator& sim_;
+  const stack::robot::RobotProgram& robot_;
+  bool score_localization_;
+  eval::LocalizationScore localization_;
+  std::vector<hal::StampedPose> truth_, wheel_, estimate_, camera_truth_;
+  std::int64_t log_every_steps_;
+  std::size_t scans_seen_ = 0, scans_saved_ = 0, frames_seen_ = 0;
+  bool scan_saved_now_ = false;
+};
+
+}  // namespace aimbot::tools

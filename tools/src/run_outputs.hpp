@@ -1,0 +1,37 @@
+// Scoring and writing a scenario run's results: the figures of each part
+// (odometry, SLAM, AMCL, navigation, scans, plans) against the truth, the
+// TUM files and maps, metrics.json and report.html. Evaluation code: the
+// robot program is read, never changed.
+#pragma once
+
+#include <string>
+
+#include "aimbot/eval/metrics_report.hpp"
+#include "aimbot/sim/simulator.hpp"
+#include "aimbot/stack/planning/scan_plan.hpp"
+#include "aimbot/stack/robot/robot_program.hpp"
+#include "goal_harness.hpp"
+#include "observer.hpp"
+#include "scan_session.hpp"
+#include "scenario.hpp"
+
+namespace aimbot::tools {
+
+struct RunRecord {
+  std::string name, out_dir;
+  double wall_s = 0.0, sim_time_s = 0.0;
+  bool task_completed = false;
+  std::vector<std::string> images;  // report images, relative to out_dir
+};
+
+eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Simulator& sim, const hal::RobotDescription& robot,
+                              const hal::OccupancyGrid& truth_grid, const stack::robot::RobotProgram& program,
+                              const Observer& observer, const GoalHarness* goals, const ScanScoring* scoring,
+                              const stack::planning::ScanPlan* tour_plan);
+
+eval::MetricsReport score_replay(RunRecord& rec, const stack::robot::RobotProgram& program, std::size_t dropped_records);
+
+// Criteria, metrics.json and report.html.
+eval::MetricsReport finish_report(const Scenario& sc, const RunRecord& rec, eval::MetricsReport report);
+
+}  // namespace aimbot::tools
