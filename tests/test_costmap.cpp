@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "costmap_test_util.hpp"
+
 #include "aimbot/hal/error.hpp"
 #include "aimbot/stack/costmap/costmap.hpp"
 #include "aimbot/stack/costmap/layers.hpp"
@@ -13,14 +15,7 @@
 namespace aimbot::stack::costmap {
 namespace {
 
-GridFrame frame_of(int w, int h, double res, Eigen::Vector2d origin = Eigen::Vector2d::Zero()) {
-  GridFrame f;
-  f.width = w;
-  f.height = h;
-  f.resolution_m = res;
-  f.origin_m = origin;
-  return f;
-}
+using test::frame_of;
 
 // The contract written out: distance (cell centres) to the nearest lethal
 // cell by exhaustive search, the cost formula, then the unknown rule.

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "costmap_test_util.hpp"
+
 #include "aimbot/hal/error.hpp"
 #include "aimbot/stack/costmap/layered_costmap.hpp"
 
@@ -44,14 +46,7 @@ hal::LaserScan synthetic_scan(const hal::Pose2& pose, double wall_x, const std::
   return s;
 }
 
-GridFrame frame_of(int w, int h, double res, Eigen::Vector2d origin) {
-  GridFrame f;
-  f.width = w;
-  f.height = h;
-  f.resolution_m = res;
-  f.origin_m = origin;
-  return f;
-}
+using test::frame_of;
 
 int lethal_within(const Costmap& c, const Eigen::Vector2d& p, double radius_m) {
   int n = 0;

@@ -9,6 +9,7 @@ void read_costmap_options(const io::CheckedYaml& y, CostmapOptions& o) {
   o.local_size_m = y.number("local_size_m", o.local_size_m, 1.0, 50.0);
   o.use_lidar = y.boolean("use_lidar", o.use_lidar);
   o.use_depth = y.boolean("use_depth", o.use_depth);
+  o.global_margin_m = y.number("global_margin_m", o.global_margin_m, 0.0, 1.0);
   const io::CheckedYaml l = y.child("lidar");
   o.lidar.mark_max_range_m = l.number("mark_max_range_m", o.lidar.mark_max_range_m, 0.1, 100.0);
   o.lidar.clear_max_range_m = l.number("clear_max_range_m", o.lidar.clear_max_range_m, 0.1, 100.0);

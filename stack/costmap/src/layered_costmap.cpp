@@ -33,7 +33,18 @@ GridFrame local_frame(const CostmapOptions& o) {
 
 }  // namespace
 
-GlobalCostmap::GlobalCostmap(const CostmapOptions& options) : options_(options), inflator_(options.inflation) {}
+namespace {
+
+InflationOptions with_margin(InflationOptions o, double margin_m) {
+  o.inscribed_radius_m += margin_m;
+  o.inflation_radius_m += margin_m;
+  return o;
+}
+
+}  // namespace
+
+GlobalCostmap::GlobalCostmap(const CostmapOptions& options)
+    : options_(options), inflator_(with_margin(options.inflation, options.global_margin_m)) {}
 
 void GlobalCostmap::set_static_map(const hal::OccupancyGrid& map) {
   static_ = costmap_from_occupancy(map);

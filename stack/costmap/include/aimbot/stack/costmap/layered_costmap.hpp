@@ -25,6 +25,11 @@ struct CostmapOptions {
   ObstacleLayerOptions lidar;
   DepthLayerOptions depth;
   InflationOptions inflation;
+  // The global costmap inflates by this much more (radius and inscribed
+  // band): paths keep a margin the controller's tracking and the local
+  // costmap's finer view of a door jamb can use, so a plan never hugs a
+  // corner the local costmap then calls too close.
+  double global_margin_m = 0.05;
 };
 
 class GlobalCostmap {
