@@ -131,6 +131,24 @@ TEST(Navigator, FinishesTheLastCentimetresBesideAnObstacle) {
   }
 }
 
+// 0.9 m doors leave the 0.6 m base 15 cm a side: approached from anywhere
+// near the wall, it gets through (with either planner) without recoveries.
+TEST(Navigator, PassesA90CentimetreDoorFromAwkwardStarts) {
+  // A wall at y in [4.0, 4.1] with a door x in [4.55, 5.45].
+  const Map m = room({{0.0, 4.0, 4.55, 4.1}, {5.45, 4.0, 10.0, 4.1}});
+  for (const auto kind : {global_planner::PlannerKind::kGridAStar, global_planner::PlannerKind::kOmpl})
+    for (const hal::Pose2& start : {hal::Pose2{4.0, 3.5, 0.3}, hal::Pose2{6.2, 3.55, 2.8}, hal::Pose2{4.6, 3.45, 1.2}, hal::Pose2{2.0, 2.0, 0.0}}) {
+      NavigatorOptions o = options();
+      o.planner.kind = kind;
+      Navigator nav(o);
+      const DriveResult r = drive(nav, m, m, start, {{5.0, 6.0, M_PI / 2}, true}, 90.0);
+      EXPECT_EQ(r.status, NavStatus::kSucceeded) << global_planner::to_string(kind) << " from (" << start.x_m << ", " << start.y_m
+                                                 << "): " << to_string(r.failure) << " " << nav.message();
+      EXPECT_EQ(nav.recoveries(), 0) << global_planner::to_string(kind) << " from (" << start.x_m << ", " << start.y_m << ")";
+      EXPECT_LT(r.max_cost, costmap::kInscribedObstacle);
+    }
+}
+
 TEST(Navigator, AGoalOffTheMapOrInAWallFailsTyped) {
   const Map m = room();
   Navigator nav(options());

@@ -179,7 +179,6 @@ ControlCommand Controller::step(const hal::Pose2& T_map_base, const hal::Pose2& 
     return out;
   }
 
-  // The dynamic window.
   const double dt = options_.control_period_s;
   const std::uint8_t cost_here = local.cost_at(Eigen::Vector2d(T_odom_base.x_m, T_odom_base.y_m));
   const double v_limit = speed_limit(T_map_base, nearest, out.remaining_m, cost_here);
@@ -187,6 +186,21 @@ ControlCommand Controller::step(const hal::Pose2& T_map_base, const hal::Pose2& 
   const double v_hi = std::max(v_lo, std::min(v_limit, current.linear_mps + options_.max_linear_accel_mps2 * dt));
   const double w_lo = std::max(-options_.max_angular_radps, current.angular_radps - options_.max_angular_accel_radps2 * dt);
   const double w_hi = std::min(options_.max_angular_radps, current.angular_radps + options_.max_angular_accel_radps2 * dt);
+  // Pure pursuit first (it follows the path closely, through doors): the arc
+  // through the look-ahead point at the regulated speed, kept if the base can
+  // brake on it before anything; else the dynamic window looks for a way round.
+  {
+    const double curvature = 2.0 * std::sin(heading_error) / std::max(to_carrot.norm(), 0.05);
+    double v = v_hi;
+    double w = std::clamp(v * curvature, w_lo, w_hi);
+    if (std::abs(curvature) > 1e-6 && std::abs(w) < std::abs(v * curvature)) v = std::max(v_lo, std::abs(w / curvature));
+    const double brake_m = v * v / (2.0 * options_.brake_decel_mps2) + v * options_.control_period_s + 0.02;
+    if (v > 0.005 && free_distance(T_odom_base, v, w, local) >= brake_m) {
+      out.twist = {v, w};
+      out.status = ControlStatus::kFollowing;
+      return out;
+    }
+  }
   double best_score = -std::numeric_limits<double>::infinity();
   hal::Twist2 best;
   bool found = false;

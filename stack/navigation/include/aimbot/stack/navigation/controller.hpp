@@ -1,6 +1,9 @@
 // Path following on the local costmap, at the control rate (20-50 Hz).
 //
-// A dynamic-window search (D. Fox, W. Burgard, S. Thrun, "The Dynamic Window
+// Pure pursuit toward a look-ahead point on the path (R. C. Coulter, "Implementation
+// of the Pure Pursuit Path Tracking Algorithm", CMU-RI-TR-92-01, 1992) at a
+// regulated speed, checked on the local costmap; when its arc is blocked, a
+// dynamic-window search (D. Fox, W. Burgard, S. Thrun, "The Dynamic Window
 // Approach to Collision Avoidance", IEEE RAM 4(1), 1997): the twists (v, w)
 // reachable within one control period under the acceleration limits are
 // sampled; each is rolled out as a constant-twist arc over the horizon and is
@@ -38,7 +41,7 @@ struct ControllerOptions {
   int linear_samples = 7;
   int angular_samples = 15;
   double lookahead_m = 0.6;
-  double rotate_in_place_rad = 0.9;        // heading error to the look-ahead point that turns in place
+  double rotate_in_place_rad = 0.6;        // heading error to the look-ahead point that turns in place
   double slow_cost = 120.0;                // local cost (0..252) at which the speed limit is halved
   double min_turn_radius_m = 0.6;          // below: speed scaled down with the path's radius
   double approach_gain_per_s = 1.2;        // v <= gain * distance to the goal

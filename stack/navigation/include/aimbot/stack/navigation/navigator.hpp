@@ -103,13 +103,17 @@ class Navigator {
   const Path& path() const { return controller_.path(); }  // map frame
   int recoveries() const { return recoveries_; }           // since construction
   int plans() const { return plans_; }
+  int planner_calls() const { return planner_calls_; }  // including those that found no path
   const std::vector<NavEvent>& events() const { return events_; }
   // Set when the navigator wants the costmaps' sensor layers cleared; the
   // owner clears them and calls costmaps_cleared().
   bool wants_costmaps_cleared() const { return clear_request_; }
   void costmaps_cleared() { clear_request_ = false; }
-  // The wall time of the last global plan (reported, never judged).
+  // Wall time of the global plans (reported, never judged): the last, the
+  // sum and the longest.
   double last_plan_wall_s() const { return last_plan_wall_s_; }
+  double plan_wall_s_sum() const { return plan_wall_s_sum_; }
+  double plan_wall_s_max() const { return plan_wall_s_max_; }
 
  private:
   enum class Phase { kPlan, kFollow, kRecover };
@@ -142,7 +146,8 @@ class Navigator {
   double best_goal_distance_m_ = 1e18, best_yaw_error_rad_ = 1e18;
   Eigen::Vector2d progress_mark_position_ = Eigen::Vector2d::Zero();
   int recoveries_ = 0, plans_ = 0, goal_recoveries_ = 0;
-  double last_plan_wall_s_ = 0.0;
+  double last_plan_wall_s_ = 0.0, plan_wall_s_sum_ = 0.0, plan_wall_s_max_ = 0.0;
+  int planner_calls_ = 0;
   bool clear_request_ = false;
   bool substitute_goal_ = false;         // driving to a free cell next to an occupied goal
   hal::Stamp goal_occupied_since_s_ = -1.0;
