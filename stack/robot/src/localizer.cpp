@@ -87,25 +87,33 @@ void Localizer::add_scan(const hal::LaserScan& scan) {
       T_map_odom_ = compose(e.T_map_base, inverse(wheel_));
       return;
     }
-    // The map match from where the robot thinks it is (the current
-    // estimate, which follows AMCL): when it agrees with AMCL it is the pose;
-    // when it fails, odometry carries the last pose, unless AMCL has moved
-    // away from it (then AMCL is the pose again).
+    // Tracking in the map, supervised by AMCL: each scan is matched from
+    // where the robot thinks it is; a good match that moves that estimate a
+    // little is the pose (AMCL's particle mean wanders by centimetres and
+    // degrees, the match does not). AMCL takes over when the matches fail
+    // for a while or when it disagrees with the estimate by more than its own
+    // uncertainty could explain (the match stuck in a wrong place).
     ++refinements_tried_;
     scan_points_in_base(scan, T_base_laser_, 20.0, points_, no_returns_);
     MatchOptions mo;
     mo.window = {0.06, 0.03, 0.0};
     const MatchResult m = match_scan(*map_field_, points_, T_map_base(), mo);
-    const auto within = [&](const hal::Pose2& a, const hal::Pose2& b) {
+    const auto within = [](const hal::Pose2& a, const hal::Pose2& b, double xy_m, double yaw_rad) {
       const hal::Pose2 d = between(a, b);
-      return std::hypot(d.x_m, d.y_m) <= options_.refinement_max_correction_m && std::abs(d.yaw_rad) <= options_.refinement_max_correction_rad;
+      return std::hypot(d.x_m, d.y_m) <= xy_m && std::abs(d.yaw_rad) <= yaw_rad;
     };
-    if (m.ok && m.score >= options_.refinement_min_score && within(e.T_map_base, m.pose)) {
+    if (m.ok && m.score >= options_.refinement_min_score &&
+        within(T_map_base(), m.pose, options_.refinement_max_correction_m, options_.refinement_max_correction_rad)) {
       T_map_odom_ = compose(m.pose, inverse(wheel_));
       ++refined_;
       refinement_misses_ = 0;
-    } else if (++refinement_misses_ > 5 || !within(e.T_map_base, T_map_base())) {
+    } else {
+      ++refinement_misses_;
+    }
+    disagreements_ = within(e.T_map_base, T_map_base(), options_.refinement_reset_m, options_.refinement_reset_rad) ? 0 : disagreements_ + 1;
+    if (refinement_misses_ > 10 || disagreements_ > 5) {
       T_map_odom_ = compose(e.T_map_base, inverse(wheel_));
+      refinement_misses_ = disagreements_ = 0;
     }
   }
 }

@@ -201,7 +201,22 @@ void RobotProgram::control() {
     navigator_.costmaps_cleared();
   }
   io_.drive->command(command_);
-  if (io_.pan_tilt && !(tour_ && tour_->aiming())) point_camera(0.0, config_.navigation_tilt_rad);
+  if (io_.pan_tilt && !(tour_ && tour_->aiming())) point_camera(look_ahead_pan(), config_.navigation_tilt_rad);
+}
+
+double RobotProgram::look_ahead_pan() const {
+  // The camera looks where the base will be in a moment (a table top on the
+  // next leg is seen before the turn into it), in steps so the PTU does not
+  // chase every wiggle of the path.
+  const navigation::Path& path = navigator_.path();
+  if (navigator_.status() != navigation::NavStatus::kActive || path.size() < 2) return 0.0;
+  const hal::Pose2 p = T_map_base();
+  const navigation::PathPoint near = navigation::nearest_on_path(path, Eigen::Vector2d(p.x_m, p.y_m));
+  const Eigen::Vector2d d = navigation::point_along(path, near, config_.look_ahead_m) - Eigen::Vector2d(p.x_m, p.y_m);
+  if (d.norm() < 0.3) return pan_target_rad_;
+  const double pan = std::remainder(std::atan2(d.y(), d.x()) - p.yaw_rad, 2.0 * M_PI);
+  const double step = 10.0 * M_PI / 180.0;
+  return std::clamp(std::round(pan / step) * step, -config_.look_ahead_max_pan_rad, config_.look_ahead_max_pan_rad);
 }
 
 void RobotProgram::navigate_to(const navigation::NavGoal& goal) {

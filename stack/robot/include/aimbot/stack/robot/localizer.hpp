@@ -66,7 +66,7 @@ class Localizer {
   bool have_wheel_ = false;
   hal::Pose2 T_map_odom_;
   bool localized_ = true, converged_ = true;
-  int refinement_misses_ = 0;
+  int refinement_misses_ = 0, disagreements_ = 0;
 };
 
 }  // namespace aimbot::stack::robot

@@ -29,15 +29,18 @@ struct LocalizationOptions {
   hal::Pose2 initial_pose;         // AMCL: the start in the map frame (when known)
   double initial_sigma_xy_m = 0.05, initial_sigma_yaw_rad = 0.03;
   double map_refresh_period_s = 2.0;  // kSlam: SLAM map -> global costmap
-  // kAmcl: each scan matched against the saved map from AMCL's pose (the
-  // particle cloud's mean wanders by centimetres and a degree); the match is
-  // the pose when it agrees with AMCL within these bounds.
-  bool map_refinement = true;
   // AMCL's cloud wider than this (largest axis, yaw) counts as lost.
   double lost_xy_std_m = 0.4;
   double lost_yaw_std_rad = 0.15;
-  double refinement_max_correction_m = 0.10;
-  double refinement_max_correction_rad = 0.05;
+  // kAmcl: each scan matched against the saved map from the current
+  // estimate (the particle cloud's mean wanders by centimetres and degrees);
+  // a match that moves the estimate by at most the correction bounds is the
+  // pose; AMCL takes over when it disagrees by more than the reset bounds.
+  bool map_refinement = true;
+  double refinement_max_correction_m = 0.05;
+  double refinement_max_correction_rad = 0.035;
+  double refinement_reset_m = 0.25;
+  double refinement_reset_rad = 0.17;
   double refinement_min_score = 0.5;
 };
 
@@ -61,6 +64,8 @@ struct RobotConfig {
   double global_costmap_period_s = 1.0;
   double sensor_timeout_s = 0.5;       // no LiDAR scan this long: stop
   double navigation_tilt_rad = 0.44;   // camera looks down ahead while driving (depth layer)
+  double look_ahead_m = 1.5;           // ... toward the path this far ahead
+  double look_ahead_max_pan_rad = 1.05;
   double map_padding_m = 3.0;          // unknown margin around a growing map for planning
 };
 

@@ -88,6 +88,7 @@ class RobotProgram : private RobotActions {
   bool camera_still() const override;
   bool capture_pending() const override { return capture_requested_; }
   Eigen::Isometry3d T_3d(const hal::Pose2& p) const;
+  double look_ahead_pan() const;
 
   hal::RobotInterfaces io_;
   hal::RobotDescription robot_;
