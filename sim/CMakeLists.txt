@@ -13,11 +13,12 @@ add_library(aimbot_sim
   src/simulator.cpp
   src/groundtruth.cpp
   src/world_generator.cpp
+  src/sim_config_yaml.cpp
 )
 target_include_directories(aimbot_sim PUBLIC include)
 target_include_directories(aimbot_sim SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 target_link_libraries(aimbot_sim
-  PUBLIC aimbot_hal Eigen3::Eigen
+  PUBLIC aimbot_hal aimbot_io Eigen3::Eigen
   PRIVATE embree sdformat12::sdformat12 tinyobjloader::tinyobjloader ${BULLET_LIBRARIES}
           opencv_core opencv_imgproc opencv_imgcodecs)
 aimbot_warnings(aimbot_sim)

@@ -114,7 +114,7 @@ std::vector<hal::Pose2> TruthPaths::random_goals(const Eigen::Vector2d& start, i
 void report_navigation(const std::vector<GoalOutcome>& outcomes, int recoveries, double driven_total_m, MetricsReport& r) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   int reached = 0;
-  double ratio_sum = 0, ratio_max = 0, err_sum = 0, err_max = 0, yaw_max = 0, loc_max = 0, time = 0;
+  double ratio_sum = 0, ratio_max = 0, tight_sum = 0, err_sum = 0, err_max = 0, yaw_max = 0, loc_max = 0, time = 0;
   std::map<std::string, int> failures;
   for (const GoalOutcome& o : outcomes) {
     time += o.time_s;
@@ -126,6 +126,7 @@ void report_navigation(const std::vector<GoalOutcome>& outcomes, int recoveries,
     ++reached;
     const double ratio = o.shortest_m > 0.05 ? o.driven_m / o.shortest_m : 1.0;
     ratio_sum += ratio;
+    tight_sum += o.shortest_tight_m > 0.05 ? o.driven_m / o.shortest_tight_m : 1.0;
     ratio_max = std::max(ratio_max, ratio);
     err_sum += o.position_error_m;
     err_max = std::max(err_max, o.position_error_m);
@@ -136,6 +137,7 @@ void report_navigation(const std::vector<GoalOutcome>& outcomes, int recoveries,
   r.set("goal_reach_rate", outcomes.empty() ? nan : static_cast<double>(reached) / static_cast<double>(outcomes.size()));
   r.set("path_length_ratio", reached ? ratio_sum / reached : nan);
   r.set("path_length_ratio_max", reached ? ratio_max : nan);
+  r.set("path_length_ratio_tight", reached ? tight_sum / reached : nan);
   r.set("goal_pose_error_m", reached ? err_sum / reached : nan);
   r.set("goal_pose_error_max_m", reached ? err_max : nan);
   r.set("goal_yaw_error_max_deg", reached ? yaw_max * 180.0 / M_PI : nan);

@@ -22,16 +22,18 @@ double distance_to_polyline(const std::vector<Eigen::Vector2d>& line, const Eige
 
 }  // namespace
 
-GoalHarness::GoalHarness(const GoalsSpec& spec, const eval::TruthPaths& paths, const hal::Pose2& start, const hal::Pose2& T_map_world,
-                         std::uint64_t seed, const std::vector<sim::MovingObstacle>& walkers, double robot_radius_m)
-    : spec_(spec), paths_(paths), T_map_world_(T_map_world) {
+GoalHarness::GoalHarness(const GoalsSpec& spec, const eval::TruthPaths& paths, const eval::TruthPaths& tight, const hal::Pose2& start,
+                         const hal::Pose2& T_map_world, std::uint64_t seed, const std::vector<sim::MovingObstacle>& walkers,
+                         double robot_radius_m)
+    : spec_(spec), paths_(paths), tight_(tight), T_map_world_(T_map_world) {
   const auto on_a_route = [&](const Eigen::Vector2d& p) {
     for (const sim::MovingObstacle& w : walkers)
       if (!w.waypoints_m.empty() && distance_to_polyline(w.waypoints_m, p) < w.shape.radius_m + robot_radius_m + 0.1) return true;
     return false;
   };
-  goals_ = paths.random_goals(Eigen::Vector2d(start.x_m, start.y_m), spec.count, spec.clearance_m, spec.min_leg_m,
-                              spec.seed ? spec.seed : seed, on_a_route);
+  goals_ = spec.fixed.empty() ? paths.random_goals(Eigen::Vector2d(start.x_m, start.y_m), spec.count, spec.clearance_m, spec.min_leg_m,
+                                                   spec.seed ? spec.seed : seed, on_a_route)
+                              : spec.fixed;
 }
 
 void GoalHarness::finish_goal(const stack::robot::RobotProgram& robot, const sim::Simulator& sim, const std::string& result, bool reached) {
@@ -47,6 +49,7 @@ void GoalHarness::finish_goal(const stack::robot::RobotProgram& robot, const sim
   o.localization_error_m = std::hypot(truth.x_m - estimate_world.x_m, truth.y_m - estimate_world.y_m);
   o.driven_m = sim.true_distance_m() - started_distance_m_;
   o.shortest_m = shortest_m_;
+  o.shortest_tight_m = shortest_tight_m_;
   o.time_s = sim.time() - started_s_;
   outcomes_.push_back(o);
   active_ = false;
@@ -68,6 +71,9 @@ void GoalHarness::step(stack::robot::RobotProgram& robot, const sim::Simulator& 
   const hal::Pose2& g = goals_[next_++];
   const hal::Pose2 truth = sim.true_pose();
   shortest_m_ = paths_.distance_m(Eigen::Vector2d(truth.x_m, truth.y_m), Eigen::Vector2d(g.x_m, g.y_m));
+  shortest_tight_m_ = tight_.distance_m(Eigen::Vector2d(truth.x_m, truth.y_m), Eigen::Vector2d(g.x_m, g.y_m));
+  // From where the base stands it may be a hair inside the margin.
+  if (!std::isfinite(shortest_m_)) shortest_m_ = shortest_tight_m_;
   started_s_ = sim.time();
   started_distance_m_ = sim.true_distance_m();
   robot.navigate_to({compose(T_map_world_, g), spec_.use_yaw});

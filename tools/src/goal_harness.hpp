@@ -22,8 +22,11 @@ class GoalHarness {
   // map in world coordinates; the start pose's inverse for SLAM).
   // Goals are never drawn within reach of a walking obstacle's route (a
   // person walking back and forth over a goal would hold it for ever).
-  GoalHarness(const GoalsSpec& spec, const eval::TruthPaths& paths, const hal::Pose2& start, const hal::Pose2& T_map_world,
-              std::uint64_t seed, const std::vector<sim::MovingObstacle>& walkers = {}, double robot_radius_m = 0.3);
+  // `paths` draws the goals and measures the shortest path with the
+  // robot's safety margin; `tight` measures it grazing obstacles.
+  GoalHarness(const GoalsSpec& spec, const eval::TruthPaths& paths, const eval::TruthPaths& tight, const hal::Pose2& start,
+              const hal::Pose2& T_map_world, std::uint64_t seed, const std::vector<sim::MovingObstacle>& walkers = {},
+              double robot_radius_m = 0.3);
   // Before each backend advance.
   void step(stack::robot::RobotProgram& robot, const sim::Simulator& sim);
   bool done() const { return next_ >= goals_.size() && !active_; }
@@ -34,11 +37,12 @@ class GoalHarness {
   void finish_goal(const stack::robot::RobotProgram& robot, const sim::Simulator& sim, const std::string& result, bool reached);
   GoalsSpec spec_;
   const eval::TruthPaths& paths_;
+  const eval::TruthPaths& tight_;
   hal::Pose2 T_map_world_;
   std::vector<hal::Pose2> goals_;
   std::size_t next_ = 0;
   bool active_ = false;
-  double started_s_ = 0.0, started_distance_m_ = 0.0, shortest_m_ = 0.0;
+  double started_s_ = 0.0, started_distance_m_ = 0.0, shortest_m_ = 0.0, shortest_tight_m_ = 0.0;
   std::vector<eval::GoalOutcome> outcomes_;
 };
 

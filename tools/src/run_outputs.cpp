@@ -70,6 +70,19 @@ hal::OccupancyGrid score_slam(const stack::robot::RobotProgram& program, const O
   return map;
 }
 
+// One line per goal: where it was, how it ended, the errors and the path.
+void write_goals(const std::vector<eval::GoalOutcome>& outcomes, const std::string& path) {
+  std::string text = "goal_x_m,goal_y_m,goal_yaw_deg,result,position_error_m,yaw_error_deg,localization_error_m,driven_m,shortest_m,shortest_tight_m,time_s\n";
+  char line[256];
+  for (const eval::GoalOutcome& o : outcomes) {
+    std::snprintf(line, sizeof line, "%.3f,%.3f,%.1f,%s,%.4f,%.2f,%.4f,%.3f,%.3f,%.3f,%.2f\n", o.goal.x_m, o.goal.y_m, o.goal.yaw_rad * 180.0 / M_PI,
+                  o.result.c_str(), o.position_error_m, o.yaw_error_rad * 180.0 / M_PI, o.localization_error_m, o.driven_m, o.shortest_m,
+                  o.shortest_tight_m, o.time_s);
+    text += line;
+  }
+  io::write_file_atomic(path, text);
+}
+
 void write_events(const stack::robot::RobotProgram& program, const std::string& path) {
   std::string text;
   char line[64];
@@ -112,7 +125,11 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
     layers.push_back({"robot's estimate", eval::transform(T_world_map, obs.robot_map_poses()), {230, 140, 0}});
   if (goals) {
     eval::report_navigation(goals->outcomes(), program.navigator().recoveries(), sim.true_distance_m(), r);
-    r.set("nav_plans", program.navigator().plans());
+    write_goals(goals->outcomes(), rec.out_dir + "/goals.csv");
+    const auto& nav = program.navigator();
+    r.set("nav_plans", nav.plans());
+    r.set("nav_plan_mean_wall_s", nav.planner_calls() ? nav.plan_wall_s_sum() / nav.planner_calls() : 0.0);
+    r.set("nav_plan_max_wall_s", nav.plan_wall_s_max());
   }
   if (sc.robot_drives()) write_events(program, rec.out_dir + "/events.txt");
   if (tour_plan) {

@@ -25,13 +25,22 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+RunRecord make_record(const Scenario& sc, const RunOptions& opt, Clock::time_point wall_start, double sim_time_s) {
+  RunRecord rec;
+  rec.name = sc.name;
+  rec.out_dir = opt.out_dir;
+  rec.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  rec.sim_time_s = sim_time_s;
+  return rec;
+}
+
 // What a run writes: a rerun into the same folder must not leave the last
 // run's results beside its own.
 void clear_previous_outputs(const std::string& dir) {
   fs::create_directories(dir);
   for (const char* name : {"metrics.json", "report.html", "trajectories.png", "slam_map.png", "slam_map.yaml", "slam_map.pgm",
                            "slam_trajectory.tum", "groundtruth.tum", "odometry.tum", "robot_estimate.tum", "camera_groundtruth.tum", "plan.json",
-                           "plan.png", "navigation.png", "events.txt", "scans", "reconstruction", "frames"})
+                           "plan.png", "navigation.png", "events.txt", "goals.csv", "scans", "reconstruction", "frames"})
     fs::remove_all(fs::path(dir) / name);
 }
 
@@ -43,11 +52,7 @@ eval::MetricsReport run_replay(const Scenario& sc, const RunOptions& opt, const 
   while (h.backend->advance()) program.tick();
   const hal::ReplayBackend& replay = *h.replay;
   program.finish();
-  RunRecord rec;
-  rec.name = sc.name;
-  rec.out_dir = opt.out_dir;
-  rec.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  rec.sim_time_s = replay.span_s();
+  RunRecord rec = make_record(sc, opt, wall_start, replay.span_s());
   eval::MetricsReport report = score_replay(rec, program, replay.dropped_out_of_order());
   return finish_report(sc, rec, report);
 }
@@ -82,15 +87,19 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::unique_ptr<ScriptedHarness> scripted;
   if (sc.scripted() || sc.capture.every_m > 0.0 || (!sc.robot_drives()))
     scripted = std::make_unique<ScriptedHarness>(sc.drive, sc.capture, sc.scripted_stops, sc.scan_settle_s, sim);
-  std::unique_ptr<eval::TruthPaths> truth_paths;
+  std::unique_ptr<eval::TruthPaths> truth_paths, tight_paths;
   std::unique_ptr<GoalHarness> goals;
   // The robot's map frame from the world: the saved map is in world
   // coordinates; SLAM and odometry start at the start pose.
   const hal::Pose2 T_map_world = saved_map ? hal::Pose2{} : inverse(sc.start);
   if (sc.goals.enabled) {
-    // Goals and shortest paths on what the body can hit (table tops too).
-    truth_paths = std::make_unique<eval::TruthPaths>(sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05), robot.body_radius_m);
-    goals = std::make_unique<GoalHarness>(sc.goals, *truth_paths, sc.start, T_map_world, config.seed, sc.obstacles, robot.body_radius_m);
+    // Goals and shortest paths on what the body can hit (table tops too),
+    // with the 5 cm safety margin any robot keeps, and without it.
+    const hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
+    truth_paths = std::make_unique<eval::TruthPaths>(body, robot.body_radius_m + 0.05);
+    tight_paths = std::make_unique<eval::TruthPaths>(body, robot.body_radius_m);
+    goals = std::make_unique<GoalHarness>(sc.goals, *truth_paths, *tight_paths, sc.start, T_map_world, config.seed, sc.obstacles,
+                                          robot.body_radius_m);
     if (goals->planned_goals() == 0) throw InputError(sc.path + ": goals: no reachable goal with that clearance in this world");
   }
   std::optional<stack::planning::ScanPlan> tour_plan;
@@ -139,11 +148,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   program.finish();
   observer.close();
 
-  RunRecord rec;
-  rec.name = sc.name;
-  rec.out_dir = opt.out_dir;
-  rec.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  rec.sim_time_s = sim.time();
+  RunRecord rec = make_record(sc, opt, wall_start, sim.time());
   rec.task_completed = done;
   eval::MetricsReport report = score_sim(sc, rec, sim, robot, truth_grid, program, observer, goals.get(), scoring.get(),
                                          tour_plan ? &*tour_plan : nullptr);

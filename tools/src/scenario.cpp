@@ -7,6 +7,7 @@
 #include "aimbot/hal/error.hpp"
 #include "aimbot/hal/robot_interfaces.hpp"
 #include "aimbot/io/checked_yaml.hpp"
+#include "aimbot/sim/sim_config_yaml.hpp"
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/stack/planning/scan_plan_yaml.hpp"
 #include "aimbot/stack/reconstruction_yaml.hpp"
@@ -24,68 +25,12 @@ std::string relative_to(const std::string& file, const std::string& p) {
   return q.lexically_normal().string();
 }
 
-void read_lidar(const CheckedYaml& y, sim::LidarConfig& c) {
-  c.enabled = y.boolean("enabled", c.enabled);
-  c.rate_hz = y.number("rate_hz", c.rate_hz, 0.1, 100.0);
-  c.fov_deg = y.number("fov_deg", c.fov_deg, 1.0, 360.0);
-  c.resolution_deg = y.number("resolution_deg", c.resolution_deg, 0.05, 10.0);
-  c.range_min_m = y.number("range_min_m", c.range_min_m, 0.0, 10.0);
-  c.range_max_m = y.number("range_max_m", c.range_max_m, 0.5, 100.0);
-  c.noise_std_m = y.number("noise_std_m", c.noise_std_m, 0.0, 1.0);
-  c.dropout_prob = y.number("dropout_prob", c.dropout_prob, 0.0, 1.0);
-  if (c.range_min_m >= c.range_max_m) throw input_error(y.file(), y.where("range_min_m"), "must be below range_max_m");
-}
-
-void read_camera(const CheckedYaml& y, sim::CameraConfig& c, double& rate_hz, CameraCapture& cap) {
-  c.enabled = y.boolean("enabled", c.enabled);
-  rate_hz = y.number("rate_hz", rate_hz, 0.0, 60.0);
-  c.width_px = y.integer("width_px", c.width_px, 8, 4096);
-  c.height_px = y.integer("height_px", c.height_px, 8, 4096);
-  if (c.width_px % 4 != 0 || c.height_px % 2 != 0)
-    throw input_error(y.file(), y.where("width_px"), "width must be a multiple of 4 and height of 2");
-  c.hfov_deg = y.number("hfov_deg", c.hfov_deg, 1.0, 170.0);
-  c.vfov_deg = y.number("vfov_deg", c.vfov_deg, 1.0, 170.0);
-  c.range_min_m = y.number("range_min_m", c.range_min_m, 0.0, 20.0);
-  c.range_max_m = y.number("range_max_m", c.range_max_m, 0.1, 50.0);
-  if (c.range_min_m >= c.range_max_m) throw input_error(y.file(), y.where("range_min_m"), "must be below range_max_m");
-  c.depth_noise_k = y.number("depth_noise_k", c.depth_noise_k, 0.0, 0.1);
-  c.disparity_subpixel = y.number("disparity_subpixel", c.disparity_subpixel, 0.0, 64.0);
-  c.grazing_max_deg = y.number("grazing_max_deg", c.grazing_max_deg, 1.0, 90.0);
-  c.edge_jump_m = y.number("edge_jump_m", c.edge_jump_m, 0.0, 10.0);
-  c.auto_exposure = y.boolean("auto_exposure", c.auto_exposure);
-  c.exposure_log_std = y.number("exposure_log_std", c.exposure_log_std, 0.0, 1.0);
-  c.white_balance_std = y.number("white_balance_std", c.white_balance_std, 0.0, 0.5);
+void read_capture(const CheckedYaml& y, CameraCapture& cap) {
   cap.every_m = y.number("capture_every_m", cap.every_m, 0.0, 100.0);
   cap.max_frames = y.integer("max_frames", cap.max_frames, 0, 100000);
   cap.pan_deg = y.number("pan_deg", cap.pan_deg, -180.0, 180.0);
   cap.tilt_deg = y.number("tilt_deg", cap.tilt_deg, -90.0, 90.0);
   cap.save_frames = y.boolean("save_frames", cap.save_frames);
-}
-
-void read_imu(const CheckedYaml& y, sim::ImuConfig& c) {
-  c.enabled = y.boolean("enabled", c.enabled);
-  c.rate_hz = y.number("rate_hz", c.rate_hz, 0.1, 1000.0);
-  c.gyro_noise_std_radps = y.number("gyro_noise_std_radps", c.gyro_noise_std_radps, 0.0, 1.0);
-  c.gyro_bias_std_radps = y.number("gyro_bias_std_radps", c.gyro_bias_std_radps, 0.0, 1.0);
-  c.accel_noise_std_mps2 = y.number("accel_noise_std_mps2", c.accel_noise_std_mps2, 0.0, 10.0);
-  c.mag_yaw_noise_std_deg = y.number("mag_yaw_noise_std_deg", c.mag_yaw_noise_std_deg, 0.0, 90.0);
-  for (const CheckedYaml& z : y.child_list("magnetic_zones")) {
-    sim::MagneticZone m;
-    m.x_min_m = z.number("x_min_m", -1e4, 1e4);
-    m.x_max_m = z.number("x_max_m", -1e4, 1e4);
-    m.y_min_m = z.number("y_min_m", -1e4, 1e4);
-    m.y_max_m = z.number("y_max_m", -1e4, 1e4);
-    m.yaw_offset_deg = z.number("yaw_offset_deg", -180.0, 180.0);
-    if (m.x_min_m > m.x_max_m || m.y_min_m > m.y_max_m) throw input_error(z.file(), z.where("x_min_m"), "min above max");
-    c.zones.push_back(m);
-  }
-}
-
-void read_base(const CheckedYaml& y, sim::DriveConfig& c) {
-  c.slip_std = y.number("slip_std", c.slip_std, 0.0, 0.5);
-  c.slip_tau_s = y.number("slip_tau_s", c.slip_tau_s, 0.001, 100.0);
-  c.right_wheel_radius_scale = y.number("right_wheel_radius_scale", c.right_wheel_radius_scale, 0.8, 1.2);
-  c.track_scale = y.number("track_scale", c.track_scale, 0.8, 1.2);
 }
 
 }  // namespace
@@ -128,6 +73,9 @@ void read_tasks(const CheckedYaml& y, Scenario& s) {
     s.goals.min_leg_m = g.number("min_leg_m", s.goals.min_leg_m, 0.0, 1000.0);
     s.goals.timeout_per_goal_s = g.number("timeout_per_goal_s", s.goals.timeout_per_goal_s, 1.0, 86400.0);
     s.goals.use_yaw = g.boolean("use_yaw", s.goals.use_yaw);
+    for (const CheckedYaml& at : g.child_list("at")) {
+      s.goals.fixed.push_back({at.number("x_m", -1e4, 1e4), at.number("y_m", -1e4, 1e4), at.number("yaw_deg", 0.0, -360.0, 360.0) * M_PI / 180.0});
+    }
   }
   if (y.has("scan_tour")) {
     const CheckedYaml t = y.child("scan_tour");
@@ -190,10 +138,12 @@ Scenario load_scenario(const std::string& path) {
   s.start.yaw_rad = start.number("yaw_deg", 0.0, -360.0, 360.0) * M_PI / 180.0;
 
   const CheckedYaml sensors = y.child("sensors");
-  read_lidar(sensors.child("lidar"), s.sim.lidar);
-  read_camera(sensors.child("camera"), s.sim.camera, s.sim.camera_rate_hz, s.capture);
-  read_imu(sensors.child("imu"), s.sim.imu);
-  read_base(y.child("base"), s.sim.drive);
+  sim::read_lidar_config(sensors.child("lidar"), s.sim.lidar);
+  const CheckedYaml camera = sensors.child("camera");
+  sim::read_camera_config(camera, s.sim.camera, s.sim.camera_rate_hz);
+  read_capture(camera, s.capture);  // the harness's keys in the camera's block
+  sim::read_imu_config(sensors.child("imu"), s.sim.imu);
+  sim::read_drive_config(y.child("base"), s.sim.drive);
   stack::robot::read_robot_config(y.child("stack"), s.robot, &s.robot_initial_pose_given);
   read_scripted(y, s);
   read_tasks(y, s);
@@ -204,18 +154,7 @@ Scenario load_scenario(const std::string& path) {
     throw input_error(path, "backend", "a log cannot be driven: replay scenarios take no drive, stops, goals or tour");
   if (s.kidnap.at_s >= 0 && s.backend != hal::BackendKind::kSim) throw input_error(path, "faults.kidnap", "needs the simulator");
 
-  for (const CheckedYaml& o : y.child_list("obstacles")) {
-    sim::MovingObstacle m;
-    m.shape.radius_m = o.number("radius_m", m.shape.radius_m, 0.01, 5.0);
-    m.shape.height_m = o.number("height_m", m.shape.height_m, 0.01, 5.0);
-    m.speed_mps = o.number("speed_mps", m.speed_mps, 0.0, 5.0);
-    m.yields = o.boolean("yields", m.yields);
-    m.yield_gap_m = o.number("yield_gap_m", m.yield_gap_m, 0.0, 5.0);
-    m.yield_patience_s = o.number("yield_patience_s", m.yield_patience_s, 0.0, 3600.0);
-    for (const auto& [x, yy] : o.points("waypoints")) m.waypoints_m.emplace_back(x, yy);
-    if (m.waypoints_m.empty()) throw input_error(path, o.where("waypoints"), "needs at least one point");
-    s.obstacles.push_back(m);
-  }
+  for (const CheckedYaml& o : y.child_list("obstacles")) s.obstacles.push_back(sim::read_obstacle(o));
   for (const CheckedYaml& c : y.child_list("criteria")) {
     CriterionSpec spec{c.string("metric"), c.string("op"), c.number("threshold", -1e18, 1e18)};
     static const char* ops[] = {"<", "<=", ">", ">=", "==", "!="};

@@ -45,6 +45,7 @@ struct GoalsSpec {
   double min_leg_m = 2.0;          // shortest path from the previous goal
   double timeout_per_goal_s = 120.0;
   bool use_yaw = true;
+  std::vector<hal::Pose2> fixed;   // `at: [[x, y, yaw_deg], ...]`: these goals instead of random ones
 };
 
 // The robot plans scans on its map (saved or SLAM) and tours them.

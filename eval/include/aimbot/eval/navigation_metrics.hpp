@@ -53,12 +53,14 @@ struct GoalOutcome {
   double yaw_error_rad = 0.0;
   double localization_error_m = 0.0; // the robot's estimate against the truth, at the end
   double driven_m = 0.0;             // true path length driven for this goal
-  double shortest_m = 0.0;           // TruthPaths distance from where the leg began
+  double shortest_m = 0.0;           // TruthPaths distance from where the leg began (with the safety margin)
+  double shortest_tight_m = 0.0;     // the same grazing obstacles (no margin)
   double time_s = 0.0;
 };
 
 // Sets goal_reach_rate, goals, goals_reached, path_length_ratio (mean over
 // reached goals of driven / shortest) and path_length_ratio_max,
+// path_length_ratio_tight (against the path that grazes obstacles),
 // goal_pose_error_m (mean, reached goals) and goal_pose_error_max_m,
 // goal_yaw_error_max_deg, goal_localization_error_max_m, recoveries_per_km,
 // nav_driven_m, nav_time_s, and one nav_failure_<kind> count per failure kind.
