@@ -1,5 +1,7 @@
 #include "aimbot/stack/navigation/controller.hpp"
 
+#include "aimbot/hal/pose2.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -140,6 +142,37 @@ double Controller::speed_limit(const hal::Pose2& T_map_base, const PathPoint& ne
   return v;
 }
 
+Eigen::Vector2d Controller::pursuit_carrot(const hal::Pose2& T_map_base, const hal::Pose2& T_odom_base, const PathPoint& nearest,
+                                           double remaining_m, const costmap::Costmap& local) const {
+  // The look-ahead point, brought closer until the straight line to it is
+  // clear of the inscribed band: past a door the path turns, and a far
+  // carrot would pull the base across the jamb (pure pursuit cuts corners
+  // by about the look-ahead). The line is checked in the odom frame.
+  const hal::Pose2 T_odom_map = hal::compose(T_odom_base, hal::inverse(T_map_base));
+  const auto to_odom = [&](const Eigen::Vector2d& p) {
+    const hal::Pose2 q = hal::compose(T_odom_map, hal::Pose2{p.x(), p.y(), 0.0});
+    return Eigen::Vector2d(q.x_m, q.y_m);
+  };
+  const Eigen::Vector2d from = to_odom(Eigen::Vector2d(T_map_base.x_m, T_map_base.y_m));
+  const bool inside = local.cost_at(from) >= costmap::kInscribedObstacle;
+  double look = std::min(options_.lookahead_m, std::max(remaining_m, 0.05));
+  Eigen::Vector2d carrot = point_along(path_, nearest, look);
+  for (int tries = 0; tries < 4 && !inside && look > 0.15; ++tries) {
+    const Eigen::Vector2d to = to_odom(carrot);
+    const double step = 0.5 * local.frame().resolution_m;
+    const int n = static_cast<int>(std::ceil((to - from).norm() / step));
+    bool clear = true;
+    for (int i = 1; i <= n && clear; ++i) {
+      const std::uint8_t c = local.cost_at(from + (to - from) * (static_cast<double>(i) / n));
+      clear = c < costmap::kInscribedObstacle || c == costmap::kNoInformation;
+    }
+    if (clear) break;
+    look *= 0.5;
+    carrot = point_along(path_, nearest, look);
+  }
+  return carrot;
+}
+
 ControlCommand Controller::step(const hal::Pose2& T_map_base, const hal::Pose2& T_odom_base, const hal::Twist2& current,
                                 const costmap::Costmap& local) {
   ControlCommand out;
@@ -170,7 +203,7 @@ ControlCommand Controller::step(const hal::Pose2& T_map_base, const hal::Pose2& 
   }
   aligning_ = false;
 
-  const Eigen::Vector2d carrot = point_along(path_, nearest, std::min(options_.lookahead_m, std::max(out.remaining_m, 0.05)));
+  const Eigen::Vector2d carrot = pursuit_carrot(T_map_base, T_odom_base, nearest, out.remaining_m, local);
   const Eigen::Vector2d to_carrot = carrot - pos;
   const double heading_error = to_carrot.norm() > 1e-6 ? wrap(std::atan2(to_carrot.y(), to_carrot.x()) - T_map_base.yaw_rad) : 0.0;
   if (std::abs(heading_error) > options_.rotate_in_place_rad) {

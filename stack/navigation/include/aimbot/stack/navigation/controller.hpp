@@ -91,6 +91,8 @@ class Controller {
   struct Rollout;
   ControlCommand align(const hal::Pose2& T_map_base, const hal::Twist2& current, double yaw_goal) const;
   hal::Twist2 turn_toward(double heading_error_rad, const hal::Twist2& current) const;
+  Eigen::Vector2d pursuit_carrot(const hal::Pose2& T_map_base, const hal::Pose2& T_odom_base, const PathPoint& nearest, double remaining_m,
+                                 const costmap::Costmap& local) const;
   double speed_limit(const hal::Pose2& T_map_base, const PathPoint& nearest, double remaining_m, std::uint8_t cost_here) const;
   Rollout roll_out(const hal::Pose2& T_map_base, const hal::Pose2& T_odom_base, double v, double w,
                    const costmap::Costmap& local, double remaining_m) const;
