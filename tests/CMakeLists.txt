@@ -118,6 +118,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/global_planner_tests.cmake)
 aimbot_test(test_navigation test_navigation.cpp)
 target_link_libraries(test_navigation PRIVATE aimbot_stack_navigation)
 
+aimbot_test(test_exploration test_exploration.cpp)
+target_link_libraries(test_exploration PRIVATE aimbot_stack_exploration)
+
 # The robot program (issue 11) on the sim backend and on the replay backend.
 aimbot_test(test_robot_program test_robot_program.cpp)
 target_link_libraries(test_robot_program PRIVATE aimbot_stack_robot aimbot_hal_replay aimbot_sim aimbot_eval aimbot_tools)
