@@ -100,7 +100,7 @@ TEST(Scenario, OutOfRangeAndMalformedValuesNameTheKey) {
 // reported in metrics.json but can never decide whether a run passes.
 TEST(Scenario, WallClockFiguresAreRefusedAsCriteria) {
   const std::string dir = test::temp_dir("s");
-  for (const char* metric : {"recon_per_scan_wall_s", "run_wall_s", "real_time_factor"}) {
+  for (const char* metric : {"recon_per_scan_wall_s", "run_wall_s", "wall_time_s", "real_time_factor"}) {
     test::write_file(dir + "/wall.yaml", std::string("world: room.sdf\nstart: {x_m: 1, y_m: 1}\ncriteria:\n  - {metric: ") + metric +
                                              ", op: '<', threshold: 1}\n");
     const std::string msg = input_error_of([&] { load_scenario(dir + "/wall.yaml"); });
@@ -116,6 +116,31 @@ TEST(Scenario, ShippedScenariosLoad) {
     if (e.path().extension() != ".yaml") continue;
     EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();
   }
+}
+
+}  // namespace
+}  // namespace aimbot::tools
+
+namespace aimbot::tools {
+namespace {
+
+// A mission explores an unknown building: it needs SLAM, and its blocks
+// are checked key by key like the rest of the scenario.
+TEST(Scenario, MissionNeedsSlamAndItsKeysAreChecked) {
+  const std::string dir = test::temp_dir("m");
+  const std::string head = "world: room.sdf\nstart: {x_m: 1, y_m: 1}\n";
+  test::write_file(dir + "/odo.yaml", head + "mission: {}\n");
+  EXPECT_NE(input_error_of([&] { load_scenario(dir + "/odo.yaml"); }).find("needs stack.localization.mode: slam"), std::string::npos);
+  test::write_file(dir + "/key.yaml", head + "stack: {localization: {mode: slam}}\nmission: {exploration: {time_budget: 5}}\n");
+  EXPECT_NE(input_error_of([&] { load_scenario(dir + "/key.yaml"); }).find("mission.exploration.time_budget"), std::string::npos);
+  test::write_file(dir + "/two.yaml", head + "stack: {localization: {mode: slam}}\nmission: {}\ngoals: {count: 3}\n");
+  EXPECT_NE(input_error_of([&] { load_scenario(dir + "/two.yaml"); }).find("give one of"), std::string::npos);
+  test::write_file(dir + "/ok.yaml", head + "stack: {localization: {mode: slam}}\nmission: {exploration: {time_budget_s: 60}, scan: false}\n");
+  const Scenario s = load_scenario(dir + "/ok.yaml");
+  EXPECT_TRUE(s.mission.enabled);
+  EXPECT_FALSE(s.mission.options.scan);
+  EXPECT_EQ(s.mission.options.exploration.time_budget_s, 60.0);
+  EXPECT_TRUE(s.robot_drives());
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ add_library(aimbot_tools
   src/observer.cpp
   src/goal_harness.cpp
   src/run_outputs.cpp
+  src/mission_outputs.cpp
   src/plan_command.cpp
   src/plan_scenario.cpp
   src/register_command.cpp

@@ -67,3 +67,20 @@ std::vector<std::uint8_t> observable_cells(const hal::OccupancyGrid& truth, cons
 }
 
 }  // namespace aimbot::eval
+
+namespace aimbot::eval {
+
+double explored_fraction(const hal::OccupancyGrid& area, const hal::OccupancyGrid& est, const Eigen::Isometry3d& T_truth_est) {
+  const Eigen::Isometry3d T_est_truth = T_truth_est.inverse();
+  double known = 0, total = 0;
+  for (int r = 0; r < area.height; ++r)
+    for (int c = 0; c < area.width; ++c) {
+      if (area.at(c, r) != 0) continue;
+      total += 1;
+      const Eigen::Vector3d p(area.origin.x_m + (c + 0.5) * area.resolution_m, area.origin.y_m + (r + 0.5) * area.resolution_m, 0.0);
+      if (label(lookup(est, (T_est_truth * p).head<2>())) >= 0) known += 1;
+    }
+  return total > 0 ? known / total : std::nan("");
+}
+
+}  // namespace aimbot::eval

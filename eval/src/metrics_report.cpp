@@ -47,7 +47,7 @@ std::optional<double> MetricsReport::get(const std::string& name) const {
 
 bool is_wall_clock_metric(std::string_view name) {
   constexpr std::string_view suffix = "_wall_s";
-  return name == "real_time_factor" ||
+  return name == "real_time_factor" || name.substr(0, 5) == "wall_" ||
          (name.size() >= suffix.size() && name.substr(name.size() - suffix.size()) == suffix);
 }
 

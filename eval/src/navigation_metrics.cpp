@@ -40,6 +40,30 @@ TruthPaths::TruthPaths(const hal::OccupancyGrid& truth, double robot_radius_m) :
       clearance_m_[static_cast<std::size_t>(r * truth.width + c)] = dist.at<float>(r, c) * static_cast<float>(truth.resolution_m);
 }
 
+hal::OccupancyGrid TruthPaths::reachable_area(const Eigen::Vector2d& start, double reach_m) const {
+  hal::OccupancyGrid area = grid_;
+  std::fill(area.cells.begin(), area.cells.end(), std::int8_t{-1});
+  const int s = cell_index(grid_, start);
+  if (s < 0) return area;
+  const std::vector<double>& field = field_from(s);
+  const int w = grid_.width, h = grid_.height;
+  const int k = static_cast<int>(std::ceil(reach_m / grid_.resolution_m));
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      const int v = grid_.at(c, r);
+      if (v < 0 || v >= 65) continue;
+      bool reached = false;
+      for (int dr = -k; dr <= k && !reached; ++dr)
+        for (int dc = -k; dc <= k && !reached; ++dc) {
+          const int cc = c + dc, rr = r + dr;
+          if (cc < 0 || rr < 0 || cc >= w || rr >= h || std::hypot(dc, dr) * grid_.resolution_m > reach_m) continue;
+          reached = std::isfinite(field[static_cast<std::size_t>(rr * w + cc)]);
+        }
+      if (reached) area.at(c, r) = 0;
+    }
+  return area;
+}
+
 bool TruthPaths::free(const Eigen::Vector2d& p, double extra) const {
   const int i = cell_index(grid_, p);
   return i >= 0 && clearance_m_[static_cast<std::size_t>(i)] >= radius_m_ + extra;

@@ -5,10 +5,11 @@ add_library(aimbot_stack_robot
   src/scan_tour.cpp
   src/robot_program.cpp
   src/robot_config_yaml.cpp
+  src/mission.cpp
 )
 target_include_directories(aimbot_stack_robot PUBLIC include)
 target_link_libraries(aimbot_stack_robot
   PUBLIC aimbot_hal aimbot_stack_odometry aimbot_stack_pipeline aimbot_stack_localization aimbot_stack_costmap
-         aimbot_stack_navigation aimbot_stack_planning aimbot_stack_reconstruction
+         aimbot_stack_navigation aimbot_stack_exploration aimbot_stack_planning aimbot_stack_reconstruction
   PUBLIC aimbot_io)
 aimbot_warnings(aimbot_stack_robot)

@@ -31,6 +31,8 @@ void Observer::observe() {
     frames_seen_ = sim_.frames_taken();
     camera_truth_.push_back({sim_.last_rendered_frame()->stamp, sim_.true_T_world_camera_at_last_frame()});
   }
+  if (exploration_path_m_ < 0.0 && robot_.mission() && robot_.mission()->explore_ended_s() >= 0.0)
+    exploration_path_m_ = sim_.true_distance_m();
   if (sim_.step_index() % log_every_steps_ == 0) log();
 }
 

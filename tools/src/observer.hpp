@@ -32,6 +32,9 @@ class Observer {
   // True when the robot saved a scan in the last tick (the frame the
   // simulator rendered last is that scan).
   bool scan_saved_now() const { return scan_saved_now_; }
+  // The true distance driven until the mission's exploration ended (or
+  // until now, while it lasts).
+  double exploration_path_m() const { return exploration_path_m_ >= 0.0 ? exploration_path_m_ : sim_.true_distance_m(); }
 
  private:
   void log();
@@ -43,6 +46,7 @@ class Observer {
   std::int64_t log_every_steps_;
   std::size_t scans_seen_ = 0, scans_saved_ = 0, frames_seen_ = 0;
   bool scan_saved_now_ = false;
+  double exploration_path_m_ = -1.0;
 };
 
 }  // namespace aimbot::tools

@@ -11,6 +11,7 @@
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/io/tum.hpp"
+#include "mission_outputs.hpp"
 #include "plan_scenario.hpp"
 
 namespace aimbot::tools {
@@ -140,6 +141,13 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
     r.set("tour_shots", t ? t->stats().shots_taken : 0);
   }
   if (scoring) scoring->finish(T_world_map, truth_grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), r);
+  if (const stack::robot::Mission* mission = program.mission(); mission && robot_map) {
+    score_mission(*mission, obs, sim, robot, *robot_map, T_world_map, truth_grid, sc.start, sc.sim.lidar.range_max_m, rec.out_dir, r);
+    // The mission's figures under the names its issue gives them.
+    for (const auto& [alias, name] : {std::pair{"ate_rmse_m", "slam_ate_se2_m"}, std::pair{"recon_completeness", "recon_completeness_2cm"}})
+      if (const auto v = r.get(name)) r.set(alias, *v);
+    r.set("wall_time_s", rec.wall_s);
+  }
   if (sc.plan.enabled) {
     run_plan_in_scenario(sc.plan, robot_map ? *robot_map : truth_grid, robot_map ? obs.truth().front().T : Eigen::Isometry3d::Identity(),
                          robot_map.has_value(), sc.start, truth_grid, sim.scene(), sc.sim.camera, robot, rec.out_dir, r);

@@ -40,7 +40,7 @@ void clear_previous_outputs(const std::string& dir) {
   fs::create_directories(dir);
   for (const char* name : {"metrics.json", "report.html", "trajectories.png", "slam_map.png", "slam_map.yaml", "slam_map.pgm",
                            "slam_trajectory.tum", "groundtruth.tum", "odometry.tum", "robot_estimate.tum", "camera_groundtruth.tum", "plan.json",
-                           "plan.png", "navigation.png", "events.txt", "goals.csv", "scans", "reconstruction", "frames"})
+                           "plan.png", "navigation.png", "events.txt", "goals.csv", "exploration.txt", "scans", "reconstruction", "frames"})
     fs::remove_all(fs::path(dir) / name);
 }
 
@@ -129,6 +129,10 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
       }
       done = tour_plan && program.scan_tour_done();
     }
+    if (sc.mission.enabled) {
+      if (!program.mission()) program.start_mission(sc.mission.options);
+      done = program.mission()->finished();
+    }
     if (done) break;
     backend.backend->advance();
     program.tick();
@@ -150,8 +154,9 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   RunRecord rec = make_record(sc, opt, wall_start, sim.time());
   rec.task_completed = done;
-  eval::MetricsReport report = score_sim(sc, rec, sim, robot, truth_grid, program, observer, goals.get(), scoring.get(),
-                                         tour_plan ? &*tour_plan : nullptr);
+  const stack::planning::ScanPlan* plan = tour_plan ? &*tour_plan : nullptr;
+  if (program.mission() && program.mission()->scan_plan()) plan = &*program.mission()->scan_plan();
+  eval::MetricsReport report = score_sim(sc, rec, sim, robot, truth_grid, program, observer, goals.get(), scoring.get(), plan);
   return finish_report(sc, rec, report);
 }
 

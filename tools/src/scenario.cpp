@@ -84,8 +84,15 @@ void read_tasks(const CheckedYaml& y, Scenario& s) {
     s.tour.config = stack::planning::default_plan_config(hal::load_robot_description(s.robot_path));
     if (t.has("config")) stack::planning::read_plan_config(t.child("config"), s.tour.config);
   }
-  const int asked = (s.scripted() ? 1 : 0) + (s.goals.enabled ? 1 : 0) + (s.tour.enabled ? 1 : 0);
-  if (asked > 1) throw input_error(s.path, "goals", "give one of scripted_drive, scripted_stops, goals, scan_tour");
+  if (y.has("mission")) {
+    s.mission.enabled = true;
+    s.mission.options.scan_plan = stack::planning::default_plan_config(hal::load_robot_description(s.robot_path));
+    stack::robot::read_mission_options(y.child("mission"), s.mission.options);
+    if (s.robot.localization.mode != stack::robot::LocalizationMode::kSlam)
+      throw input_error(s.path, "mission", "a mission explores an unknown building: it needs stack.localization.mode: slam");
+  }
+  const int asked = (s.scripted() ? 1 : 0) + (s.goals.enabled ? 1 : 0) + (s.tour.enabled ? 1 : 0) + (s.mission.enabled ? 1 : 0);
+  if (asked > 1) throw input_error(s.path, "goals", "give one of scripted_drive, scripted_stops, goals, scan_tour, mission");
   if (s.robot_drives() && s.capture.every_m > 0.0) throw input_error(s.path, "sensors.camera.capture_every_m", "scripted captures need a scripted drive");
 }
 
@@ -110,7 +117,7 @@ void read_reconstruction(const CheckedYaml& y, Scenario& s) {
   // it asked for (its own scan tour).
   auto& scans = s.robot.scans;
   if (s.reconstruction.enabled && scans.mode == stack::robot::ScanSaving::kOff)
-    scans.mode = s.tour.enabled ? stack::robot::ScanSaving::kRequested : stack::robot::ScanSaving::kEveryFrame;
+    scans.mode = (s.tour.enabled || s.mission.enabled) ? stack::robot::ScanSaving::kRequested : stack::robot::ScanSaving::kEveryFrame;
   if (scans.mode != stack::robot::ScanSaving::kOff && !s.sim.camera.enabled)
     throw input_error(s.path, "stack.scans.save", "saving scans needs the camera (sensors.camera.enabled)");
 }

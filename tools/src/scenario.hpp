@@ -11,7 +11,8 @@
 //  - scripted_stops: the same harness drives to stops and takes shots;
 //  - goals: seeded random reachable goals the robot program navigates to on
 //    its own estimates (navigation scenarios);
-//  - scan_tour: the robot plans its scans on its map and drives the tour.
+//  - scan_tour: the robot plans its scans on its map and drives the tour;
+//  - mission: the robot explores with SLAM, then plans and drives its scans.
 #pragma once
 
 #include <optional>
@@ -22,6 +23,7 @@
 #include "aimbot/hal/types.hpp"
 #include "aimbot/sim/physics.hpp"
 #include "aimbot/sim/simulator.hpp"
+#include "aimbot/stack/robot/mission.hpp"
 #include "aimbot/stack/robot/robot_config.hpp"
 #include "plan_scenario.hpp"
 #include "scan_session.hpp"
@@ -55,6 +57,12 @@ struct ScanTourSpec {
   stack::planning::ScanPlanConfig config;  // the planner's keys (`aimbot plan --config`)
 };
 
+// The whole mission (stack/robot/mission.hpp): explore, plan, tour, scan.
+struct MissionSpec {
+  bool enabled = false;
+  stack::robot::MissionOptions options;
+};
+
 // Events the harness injects (issue 14 brings more kinds).
 struct KidnapFault {
   double at_s = -1.0;  // <0: none
@@ -82,13 +90,14 @@ struct Scenario {
   double scan_settle_s = 0.3;
   GoalsSpec goals;
   ScanTourSpec tour;
+  MissionSpec mission;
   KidnapFault kidnap;
   ReconstructionRun reconstruction;
   PlanScenarioSpec plan;
   std::vector<CriterionSpec> criteria;
 
   // Whether the robot program drives (else a harness or a log does).
-  bool robot_drives() const { return goals.enabled || tour.enabled; }
+  bool robot_drives() const { return goals.enabled || tour.enabled || mission.enabled; }
   bool scripted() const { return !drive.waypoints_m.empty() || !scripted_stops.empty(); }
 };
 

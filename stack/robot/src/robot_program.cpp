@@ -183,6 +183,7 @@ void RobotProgram::control() {
     survey_started_ = true;
     navigate_to({{here.x_m, here.y_m, here.yaw_rad + 2.0 * M_PI / 3.0}, true});
   }
+  if (mission_) mission_->step(*this);
   if (tour_ && !tour_->done()) tour_->step(*this);
   navigation::NavInput in;
   in.now = now;
@@ -224,6 +225,8 @@ void RobotProgram::navigate_to(const navigation::NavGoal& goal) {
   navigator_.start(goal, io_.clock->now());
   if (config_.localization.mode == LocalizationMode::kSlam) refresh_slam_map();
 }
+
+void RobotProgram::start_mission(const MissionOptions& options) { mission_ = std::make_unique<Mission>(options); }
 
 void RobotProgram::cancel_navigation() { navigator_.cancel(io_.clock->now()); }
 

@@ -31,4 +31,9 @@ std::vector<std::uint8_t> observable_cells(const hal::OccupancyGrid& truth, cons
                                            const Eigen::Isometry3d& T_base_sensor, double range_m, double fov_rad,
                                            double step_rad);
 
+// The fraction of `area`'s cells (value 0; see TruthPaths::reachable_area)
+// the estimate knows (free <= 25 or occupied >= 65), looked up at
+// T_truth_est^-1 * (cell centre). NaN for an empty area.
+double explored_fraction(const hal::OccupancyGrid& area, const hal::OccupancyGrid& estimate, const Eigen::Isometry3d& T_truth_est);
+
 }  // namespace aimbot::eval

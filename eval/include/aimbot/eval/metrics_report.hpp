@@ -35,7 +35,7 @@ struct MetricsReport {
 // Wall-clock figures (seconds of the machine's time, or ratios of simulated
 // to wall time) depend on the machine and its load, not on the code under
 // test: they are reported, never judged. By convention their names end in
-// "_wall_s" or are "real_time_factor"; scenario loaders refuse criteria on
+// "_wall_s", begin with "wall_", or are "real_time_factor"; scenario loaders refuse criteria on
 // them (speed is measured as a ratio in one run, in the benchmark label).
 bool is_wall_clock_metric(std::string_view name);
 

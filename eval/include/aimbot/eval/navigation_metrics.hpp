@@ -35,6 +35,11 @@ class TruthPaths {
   std::vector<hal::Pose2> random_goals(const Eigen::Vector2d& start, int count, double extra_clearance_m, double min_leg_m,
                                        std::uint64_t seed,
                                        const std::function<bool(const Eigen::Vector2d&)>& excluded = nullptr) const;
+  // The area a robot starting at `start` can explore: the grid's free
+  // cells (its frame; 0 = in the area, -1 = not) within reach_m of a cell
+  // its centre can reach (reach_m = the body's radius: what it could sweep;
+  // a larger value adds what a sensor sees from there).
+  hal::OccupancyGrid reachable_area(const Eigen::Vector2d& start, double reach_m) const;
 
  private:
   const std::vector<double>& field_from(int cell) const;

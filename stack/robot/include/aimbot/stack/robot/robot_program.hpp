@@ -24,6 +24,7 @@
 #include "aimbot/stack/costmap/layered_costmap.hpp"
 #include "aimbot/stack/navigation/navigator.hpp"
 #include "aimbot/stack/robot/localizer.hpp"
+#include "aimbot/stack/robot/mission.hpp"
 #include "aimbot/stack/robot/robot_config.hpp"
 #include "aimbot/stack/robot/scan_tour.hpp"
 #include "aimbot/stack/wheel_odometry.hpp"
@@ -60,6 +61,9 @@ class RobotProgram : private RobotActions {
   const ScanTour* scan_tour() const { return tour_ ? &*tour_ : nullptr; }
   // The next camera frame is saved as a scan (ScanSaving::kRequested).
   void capture_scan() override;
+  // The whole mission (mission.hpp), from where the robot stands.
+  void start_mission(const MissionOptions& options);
+  const Mission* mission() const { return mission_.get(); }
 
   // --- what observers may read ---
   hal::Stamp now() const override { return io_.clock->now(); }
@@ -77,6 +81,9 @@ class RobotProgram : private RobotActions {
   std::size_t scans_saved() const { return scans_saved_; }
   // The map the robot navigates in (saved, or its SLAM map), map frame.
   std::optional<hal::OccupancyGrid> current_map() const;
+  // When the global costmap's static layer last changed (a saved map is
+  // always current).
+  hal::Stamp map_refreshed_s() const { return saved_map_ ? now() : last_map_refresh_s_; }
   hal::Twist2 last_command() const { return command_; }
 
  private:
@@ -102,6 +109,7 @@ class RobotProgram : private RobotActions {
   costmap::LocalCostmap local_;
   navigation::Navigator navigator_;
   std::optional<ScanTour> tour_;
+  std::unique_ptr<Mission> mission_;
   int survey_turns_left_ = 0;
   bool survey_started_ = false;
   hal::Twist2 command_;

@@ -1,0 +1,73 @@
+#include "mission_outputs.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "aimbot/eval/map_metrics.hpp"
+#include "aimbot/eval/navigation_metrics.hpp"
+#include "aimbot/io/atomic_file.hpp"
+#include "aimbot/sim/groundtruth.hpp"
+
+namespace aimbot::tools {
+namespace {
+
+std::string note_lines(const char* title, const std::vector<stack::exploration::FrontierNote>& notes, const Eigen::Isometry3d& T_world_map) {
+  std::string text = std::string(title) + ": " + std::to_string(notes.size()) + "\n";
+  char line[96];
+  for (const auto& n : notes) {
+    const Eigen::Vector3d w = T_world_map * Eigen::Vector3d(n.at_m.x(), n.at_m.y(), 0.0);
+    std::snprintf(line, sizeof line, "  at (%.2f, %.2f) m in the world: ", w.x(), w.y());
+    text += line + n.reason + "\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+void score_mission(const stack::robot::Mission& mission, const Observer& obs, const sim::Simulator& sim, const hal::RobotDescription& robot,
+                   const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map, const hal::OccupancyGrid& truth_grid,
+                   const hal::Pose2& start, double lidar_range_m, const std::string& out_dir, eval::MetricsReport& r) {
+  using stack::exploration::ExplorationStatus;
+  const stack::exploration::Explorer& ex = mission.explorer();
+  // The reachable area: where the body can be (table tops block it), swept
+  // by its radius, from the true start.
+  const hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
+  const eval::TruthPaths paths(body, robot.body_radius_m);
+  const hal::OccupancyGrid area = paths.reachable_area(Eigen::Vector2d(start.x_m, start.y_m), robot.body_radius_m);
+  r.set("mission_completed", mission.phase() == stack::robot::MissionPhase::kDone ? 1.0 : 0.0);
+  r.set("explored_fraction", eval::explored_fraction(area, slam_map, T_world_map));
+  // The map judged on what a LiDAR could see from anywhere the robot can
+  // go (a solid cabinet's inside is no mapping error; a room never entered is).
+  const hal::OccupancyGrid centres = paths.reachable_area(Eigen::Vector2d(start.x_m, start.y_m), 0.0);
+  std::vector<hal::StampedPose> vantage;
+  const int every = std::max(1, static_cast<int>(std::lround(0.5 / centres.resolution_m)));
+  for (int row = 0; row < centres.height; row += every)
+    for (int col = 0; col < centres.width; col += every)
+      if (centres.at(col, row) == 0) {
+        hal::StampedPose p;
+        p.T.translation() = Eigen::Vector3d(centres.origin.x_m + (col + 0.5) * centres.resolution_m,
+                                            centres.origin.y_m + (row + 0.5) * centres.resolution_m, 0.0);
+        vantage.push_back(p);
+      }
+  const std::vector<std::uint8_t> seeable = eval::observable_cells(truth_grid, vantage, robot.T_footprint_laser(), lidar_range_m, 2.0 * M_PI,
+                                                                   M_PI / 360.0);
+  r.set("map_iou", eval::map_iou(truth_grid, slam_map, T_world_map, 1, &seeable));
+  r.set("exploration_path_m", obs.exploration_path_m());
+  const double ended = mission.explore_ended_s() >= 0.0 ? mission.explore_ended_s() : sim.time();
+  r.set("exploration_time_s", ended - std::max(0.0, mission.explore_started_s()));
+  r.set("exploration_complete", ex.status() == ExplorationStatus::kComplete ? 1.0 : 0.0);
+  r.set("exploration_stopped_by_budget", ex.status() == ExplorationStatus::kTimeBudget ? 1.0 : 0.0);
+  r.set("exploration_goals", static_cast<double>(ex.goals_issued().size()));
+  r.set("exploration_blacklisted", static_cast<double>(ex.blacklist().size()));
+  r.set("exploration_frontiers_left", static_cast<double>(ex.left_unexplored().size()));
+  r.set("mission_time_s", sim.time());
+
+  std::string text = std::string("mission: ") + stack::robot::to_string(mission.phase()) +
+                     (mission.failure().empty() ? "" : " (" + mission.failure() + ")") + "\n";
+  text += std::string("exploration: ") + stack::exploration::to_string(ex.status()) + (ex.stop_reason().empty() ? "" : ": " + ex.stop_reason()) + "\n";
+  text += note_lines("blacklisted", ex.blacklist(), T_world_map);
+  text += note_lines("left unexplored", ex.left_unexplored(), T_world_map);
+  io::write_file_atomic(out_dir + "/exploration.txt", text);
+}
+
+}  // namespace aimbot::tools

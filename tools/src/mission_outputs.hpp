@@ -1,0 +1,26 @@
+// Scoring a mission run (issue 12) against the truth: how much of the
+// reachable building the robot explored, its map, the exploration's path
+// and why it stopped; exploration.txt lists the stop reason, blacklisted and
+// unexplored frontiers. Evaluation code: the robot program is only read.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "aimbot/eval/metrics_report.hpp"
+#include "aimbot/hal/robot_description.hpp"
+#include "aimbot/sim/simulator.hpp"
+#include "aimbot/stack/robot/mission.hpp"
+#include "observer.hpp"
+
+namespace aimbot::tools {
+
+// `slam_map` in the robot's map frame, which is T_world_map in the world;
+// `truth_grid` the world's LiDAR-height grid; `start` the true start;
+// lidar_range_m what the map is judged seeable with.
+void score_mission(const stack::robot::Mission& mission, const Observer& obs, const sim::Simulator& sim,
+                   const hal::RobotDescription& robot, const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map,
+                   const hal::OccupancyGrid& truth_grid, const hal::Pose2& start, double lidar_range_m, const std::string& out_dir, eval::MetricsReport& r);
+
+}  // namespace aimbot::tools
