@@ -117,3 +117,21 @@ TEST(Cli, ReconstructFusesSensedScansAndRejectsBadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+// As people expect of a command: --version, and --help on every command.
+TEST(Cli, VersionAndHelpOnEveryCommand) {
+  const std::string dir = aimbot::test::temp_dir("help");
+  const Result v = run("--version", dir);
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("aimbot ", 0), 0u) << v.out;
+  for (const char* cmd : {"run", "sense", "world", "slam", "slam-eval", "compare-pose", "plan", "reconstruct", "register"}) {
+    const Result h = run(std::string(cmd) + " --help", dir);
+    EXPECT_EQ(h.status, 0) << cmd << ": " << h.err;
+    EXPECT_NE(h.out.find(std::string("aimbot ") + cmd + " "), std::string::npos) << cmd << ": " << h.out;
+  }
+  expect_one_line_error(run("fly --help", dir), {"unknown command"});
+}
+
+}  // namespace

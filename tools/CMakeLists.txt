@@ -27,5 +27,6 @@ target_link_libraries(aimbot_tools
 aimbot_warnings(aimbot_tools)
 
 add_executable(aimbot src/main.cpp)
+target_compile_definitions(aimbot PRIVATE AIMBOT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(aimbot PRIVATE aimbot_tools)
 aimbot_warnings(aimbot)

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Set up, build, and run the default simulated mission; prints its report.
+# Set up, build, and run the default simulated mission (explore seed_lab,
+# plan and take the scans, reconstruct); prints where its report is.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
 out="${1:-runs/quickstart}"
 status=0
-build/tools/aimbot run scenarios/seed_lab_tour.yaml --out "$out" || status=$?
+build/tools/aimbot run scenarios/mission_seed_lab.yaml --out "$out" || status=$?
 echo "quickstart: open $(pwd)/$out/report.html"
 exit $status

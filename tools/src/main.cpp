@@ -227,7 +227,22 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, stdout);
     return 0;
   }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("aimbot %s\n", AIMBOT_VERSION);
+    return 0;
+  }
   const std::string cmd = argv[1];
+  // `aimbot COMMAND --help`: that command's usage lines.
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      const std::string usage = kUsage, prefix = "  aimbot " + cmd + " ";
+      std::string lines;
+      for (std::size_t at = 0; (at = usage.find(prefix, at)) != std::string::npos; at += prefix.size())
+        lines += usage.substr(at, usage.find('\n', at) - at + 1);
+      if (lines.empty()) break;  // not a command: the error below
+      std::fputs(("usage:\n" + lines).c_str(), stdout);
+      return 0;
+    }
   try {
     if (cmd == "run") return cmd_run(argc, argv);
     if (cmd == "sense") return cmd_sense(argc, argv);
