@@ -181,3 +181,29 @@ TEST(Explorer, AGoalNeverReachedIsGivenUpAndTheBudgetEndsIt) {
 
 }  // namespace
 }  // namespace aimbot::stack::exploration
+
+namespace aimbot::stack::exploration {
+namespace {
+
+// The map grew a wall where the robot was to stand: a new goal at once,
+// not a failed drive and a blacklisted frontier.
+TEST(Explorer, ReaimsWhenItsStandingPointBecomesBlocked) {
+  Costmap known = corridor(2.0);
+  ExplorationOptions o;
+  o.retarget_period_s = 1.0;
+  ExplorerRun run(o);
+  run.in.robot_m = {0.5, 1.5};
+  run.in.known = run.in.inflated = &known;
+  const ExplorerStep a = run.step(0.0, DriveOutcome::kNone);
+  ASSERT_TRUE(a.go_to);
+  EXPECT_FALSE(run.step(1.5).go_to);  // nothing changed: no new goal
+  const Eigen::Vector2i at = known.frame().cell_of({a.go_to->x_m, a.go_to->y_m});
+  known.at(at.x(), at.y()) = costmap::kInscribedObstacle;
+  const ExplorerStep b = run.step(3.0);
+  ASSERT_TRUE(b.go_to);
+  EXPECT_GT(std::hypot(b.go_to->x_m - a.go_to->x_m, b.go_to->y_m - a.go_to->y_m), 0.01);
+  EXPECT_TRUE(run.explorer.blacklist().empty());
+}
+
+}  // namespace
+}  // namespace aimbot::stack::exploration

@@ -145,7 +145,14 @@ void Explorer::evaluate(const ExplorerInput& in, ExplorerStep& out) {
   for (const Candidate& c : candidates)
     if (c.tracked && c.score <= choice->score + options_.switch_margin_m) choice = &c;
   const Eigen::Vector2d g(choice->goal.x_m, choice->goal.y_m);
-  if (target_ && choice->tracked && (g - *target_).norm() < options_.reaim_m) return;
+  // The goal stands where the map, as it grew, may have put a wall: then
+  // re-aim at once rather than let the drive fail.
+  bool target_standable = false;
+  if (target_) {
+    const Eigen::Vector2i t = f.cell_of(*target_);
+    target_standable = f.contains(t.x(), t.y()) && std::isfinite(dist[f.index(t.x(), t.y())]);
+  }
+  if (target_ && target_standable && choice->tracked && (g - *target_).norm() < options_.reaim_m) return;
   target_ = g;
   target_since_s_ = in.now;
   issued_.push_back(g);
