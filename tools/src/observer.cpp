@@ -31,6 +31,11 @@ void Observer::observe() {
     frames_seen_ = sim_.frames_taken();
     camera_truth_.push_back({sim_.last_rendered_frame()->stamp, sim_.true_T_world_camera_at_last_frame()});
   }
+  if (sim_.collisions() != collisions_seen_ || sim_.overhang_collisions() != overhangs_seen_) {
+    contacts_.push_back({sim_.time(), sim_.true_pose(), sim_.overhang_collisions() != overhangs_seen_});
+    collisions_seen_ = sim_.collisions();
+    overhangs_seen_ = sim_.overhang_collisions();
+  }
   if (exploration_path_m_ < 0.0 && robot_.mission() && robot_.mission()->explore_ended_s() >= 0.0)
     exploration_path_m_ = sim_.true_distance_m();
   if (sim_.step_index() % log_every_steps_ == 0) log();

@@ -34,6 +34,13 @@ class Observer {
   bool scan_saved_now() const { return scan_saved_now_; }
   // The true distance driven until the mission's exploration ended (or
   // until now, while it lasts).
+  // Where and when each collision began (true pose), for collisions.csv.
+  struct Contact {
+    double time_s;
+    hal::Pose2 pose;
+    bool table_top;
+  };
+  const std::vector<Contact>& contacts() const { return contacts_; }
   double exploration_path_m() const { return exploration_path_m_ >= 0.0 ? exploration_path_m_ : sim_.true_distance_m(); }
 
  private:
@@ -47,6 +54,8 @@ class Observer {
   std::size_t scans_seen_ = 0, scans_saved_ = 0, frames_seen_ = 0;
   bool scan_saved_now_ = false;
   double exploration_path_m_ = -1.0;
+  std::vector<Contact> contacts_;
+  int collisions_seen_ = 0, overhangs_seen_ = 0;
 };
 
 }  // namespace aimbot::tools
