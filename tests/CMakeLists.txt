@@ -17,6 +17,13 @@ target_link_libraries(test_io PRIVATE aimbot_io)
 aimbot_test(test_eval test_trajectory_metrics.cpp test_metrics_report.cpp)
 target_link_libraries(test_eval PRIVATE aimbot_eval nlohmann_json::nlohmann_json)
 
+aimbot_test(test_render test_render.cpp)
+target_link_libraries(test_render PRIVATE aimbot_eval opencv_core opencv_imgcodecs)
+
+# The report page in headless Chromium, and the error heat map (issue 12).
+aimbot_test(test_report_browser test_report_browser.cpp)
+target_link_libraries(test_report_browser PRIVATE aimbot_eval opencv_core opencv_imgcodecs)
+
 aimbot_test(test_sim
   test_raycast.cpp
   test_sensors.cpp

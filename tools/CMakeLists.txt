@@ -15,6 +15,7 @@ add_library(aimbot_tools
   src/goal_harness.cpp
   src/run_outputs.cpp
   src/mission_outputs.cpp
+  src/model_views.cpp
   src/plan_command.cpp
   src/plan_scenario.cpp
   src/register_command.cpp

@@ -8,11 +8,14 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake pkg-config ccache
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
-  libopencv-dev libembree-dev libbullet-dev libsdformat-dev liburdfdom-dev libtinyxml2-dev libconsole-bridge-dev libtinyobjloader-dev
+  libopencv-dev libosmesa6-dev libembree-dev libbullet-dev libsdformat-dev liburdfdom-dev libtinyxml2-dev libconsole-bridge-dev libtinyobjloader-dev
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev zlib1g-dev
   libpcl-dev libompl-dev libnanoflann-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+# The test set-up adds what only the tests need (tools/test.sh: chromium).
+read -r -a extra <<< "${AIMBOT_EXTRA_PACKAGES:-}"
+PACKAGES+=("${extra[@]}")
 
 missing=()
 for p in "${PACKAGES[@]}"; do

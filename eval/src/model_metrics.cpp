@@ -23,7 +23,9 @@ double median(std::vector<double> v) {
 }  // namespace
 
 ModelMetrics evaluate_model(const std::vector<Eigen::Vector3f>& model, const std::vector<Eigen::Vector3f>& truth,
-                            const std::vector<Eigen::Vector3f>& normals, const std::vector<std::uint8_t>* mask, double cap_m) {
+                            const std::vector<Eigen::Vector3f>& normals, const std::vector<std::uint8_t>* mask, double cap_m,
+                            std::vector<float>* point_errors_m) {
+  if (point_errors_m) point_errors_m->clear();
   ModelMetrics m;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<Eigen::Vector3f> counted;
@@ -61,6 +63,7 @@ ModelMetrics evaluate_model(const std::vector<Eigen::Vector3f>& model, const std
   }
   m.accuracy_mean_m = sum / static_cast<double>(model.size());
   m.accuracy_rms_m = std::sqrt(sum_sq / static_cast<double>(model.size()));
+  if (point_errors_m) point_errors_m->assign(d.begin(), d.end());
   m.accuracy_median_m = median(std::move(d));
   // Completeness / recall: counted truth -> model.
   const detail::PointIndex model_index(model);

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <optional>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -199,6 +201,33 @@ void render_map_png(const hal::OccupancyGrid& grid_in, const std::vector<Traject
   io::write_file_atomic(png_path, std::string(png.begin(), png.end()));
 }
 
+namespace {
+
+std::optional<std::string> read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string base64(const std::string& bytes) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t b0 = static_cast<unsigned char>(bytes[i]);
+    const std::uint32_t b1 = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0u;
+    const std::uint32_t b2 = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0u;
+    const std::uint32_t v = (b0 << 16) | (b1 << 8) | b2;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[v & 63] : '=';
+  }
+  return out;
+}
+
+}  // namespace
+
 void write_report_html(const std::string& html_path, const MetricsReport& report,
                        const std::vector<std::string>& png_files_relative, const std::string& title) {
   const bool ok = report.passed();
@@ -233,15 +262,26 @@ void write_report_html(const std::string& html_path, const MetricsReport& report
     h += "</table>\n";
   }
 
+  // The images first (what a person opens the report for), embedded so the
+  // page is one file that opens from anywhere.
+  if (!png_files_relative.empty()) h += "<h2>Images</h2>\n";
+  const std::string dir = std::filesystem::path(html_path).parent_path().string();
+  for (const std::string& png : png_files_relative) {
+    const std::optional<std::string> bytes = read_bytes((dir.empty() ? "" : dir + "/") + png);
+    h += "<figure>" +
+         (bytes ? "<img src=\"data:image/png;base64," + base64(*bytes) + "\" alt=\"" + html_escape(png) + "\">"
+                : "<p class=\"missing\">" + html_escape(png) + ": not written</p>") +
+         "<figcaption>" + html_escape(png) + "</figcaption></figure>\n";
+  }
+  // For browser tests: the title says how many images the browser decoded.
+  h += "<script>addEventListener('load',()=>{const i=[...document.images];"
+       "document.title+=' | images decoded: '+i.filter(x=>x.complete&&x.naturalWidth>0).length+'/'+i.length;});</script>\n";
+
   h += "<h2>Metrics</h2>\n<table><tr><th>metric</th><th>value</th></tr>\n";
   for (const auto& [name, value] : report.metrics)
     h += "<tr><td>" + html_escape(name) + "</td><td class=\"num\">" + format_value(value) + "</td></tr>\n";
   h += "</table>\n";
 
-  if (!png_files_relative.empty()) h += "<h2>Images</h2>\n";
-  for (const std::string& png : png_files_relative)
-    h += "<figure><img src=\"" + html_escape(png) + "\" alt=\"" + html_escape(png) + "\"><figcaption>" +
-         html_escape(png) + "</figcaption></figure>\n";
   h += "</body></html>\n";
   io::write_file_atomic(html_path, h);
 }

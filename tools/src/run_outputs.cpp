@@ -84,6 +84,18 @@ void write_goals(const std::vector<eval::GoalOutcome>& outcomes, const std::stri
   io::write_file_atomic(path, text);
 }
 
+// One line per collision the simulator counted: when, where, which kind.
+void write_contacts(const Observer& obs, const std::string& path) {
+  std::string text = "time_s,x_m,y_m,yaw_deg,kind\n";
+  char line[128];
+  for (const Observer::Contact& c : obs.contacts()) {
+    std::snprintf(line, sizeof line, "%.2f,%.3f,%.3f,%.1f,%s\n", c.time_s, c.pose.x_m, c.pose.y_m, c.pose.yaw_rad * 180.0 / M_PI,
+                  c.table_top ? "table_top" : "body");
+    text += line;
+  }
+  io::write_file_atomic(path, text);
+}
+
 void write_events(const stack::robot::RobotProgram& program, const std::string& path) {
   std::string text;
   char line[64];
@@ -133,6 +145,7 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
     r.set("nav_plan_max_wall_s", nav.plan_wall_s_max());
   }
   if (sc.robot_drives()) write_events(program, rec.out_dir + "/events.txt");
+  write_contacts(obs, rec.out_dir + "/collisions.csv");
   if (tour_plan) {
     const auto* t = program.scan_tour();
     r.set("tour_goals", static_cast<double>(tour_plan->goals.size()));
@@ -140,7 +153,8 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
     r.set("tour_stops_skipped", t ? t->stats().stops_skipped : 0);
     r.set("tour_shots", t ? t->stats().shots_taken : 0);
   }
-  if (scoring) scoring->finish(T_world_map, truth_grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), r);
+  if (scoring)
+    scoring->finish(T_world_map, truth_grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), r, &rec.images);
   if (const stack::robot::Mission* mission = program.mission(); mission && robot_map) {
     score_mission(*mission, obs, sim, robot, *robot_map, T_world_map, truth_grid, sc.start, sc.sim.lidar.range_max_m, rec.out_dir, r);
     // The mission's figures under the names its issue gives them.

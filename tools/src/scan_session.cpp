@@ -8,6 +8,7 @@
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/scan_folder.hpp"
 #include "aimbot/io/tum.hpp"
+#include "model_views.hpp"
 #include "aimbot/stack/rgbd_cloud.hpp"
 #include "reconstruct_command.hpp"
 
@@ -40,10 +41,8 @@ std::vector<Eigen::Vector3f> normals_of(const std::vector<sim::SurfacePoint>& s)
 ScanScoring::ScanScoring(const ReconstructionRun& run, const sim::Scene& scene, const sim::CameraConfig& camera, std::string scans_dir,
                          std::string out_dir, std::uint64_t seed)
     : run_(run), scans_dir_(std::move(scans_dir)), out_dir_(std::move(out_dir)), scene_(&scene), truth_camera_(camera),
-      visibility_([&] {
-        const auto surface = sim::sample_surface(scene, run.surface_spacing_m, seed);
-        return eval::SurfaceVisibility(positions_of(surface), normals_of(surface), run.options.model_max_range_m);
-      }()) {}
+      surface_(sim::sample_surface(scene, run.surface_spacing_m, seed)),
+      visibility_(positions_of(surface_), normals_of(surface_), run.options.model_max_range_m) {}
 
 void ScanScoring::record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_world_camera_true) {
   truth_.push_back(T_world_camera_true);
@@ -52,7 +51,8 @@ void ScanScoring::record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T
 }
 
 void ScanScoring::finish(const Eigen::Isometry3d& T_world_est, const hal::OccupancyGrid& truth_map,
-                         const hal::OccupancyGrid* robot_map, double lidar_height_m, eval::MetricsReport& report) const {
+                         const hal::OccupancyGrid* robot_map, double lidar_height_m, eval::MetricsReport& report,
+                         std::vector<std::string>* images) const {
   report.set("recon_scans", static_cast<double>(truth_.size()));
   if (truth_.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
@@ -102,7 +102,9 @@ void ScanScoring::finish(const Eigen::Isometry3d& T_world_est, const hal::Occupa
   model_world.reserve(r.model.size());
   const Eigen::Isometry3f A = T_world_est.cast<float>();
   for (const auto& p : r.model.points) model_world.push_back(A * p);
-  const eval::ModelMetrics m = eval::evaluate_model(model_world, visibility_.points(), visibility_.normals(), &visibility_.seen());
+  ModelViewInputs views;
+  const eval::ModelMetrics m =
+      eval::evaluate_model(model_world, visibility_.points(), visibility_.normals(), &visibility_.seen(), 0.5, &views.model_errors_m);
   report.set("recon_truth_seen_points", static_cast<double>(m.truth_points));
   report.set("recon_accuracy_mean_m", m.accuracy_mean_m);
   report.set("recon_accuracy_median_m", m.accuracy_median_m);
@@ -117,6 +119,14 @@ void ScanScoring::finish(const Eigen::Isometry3d& T_world_est, const hal::Occupa
                                              : eval::slice_vs_map(model_world, truth_map, lidar_height_m);
   report.set("recon_slice_mse_m2", slice.mean_sq_m2);
   report.set("recon_slice_points", static_cast<double>(slice.points));
+  if (images) {
+    views.model_world = std::move(model_world);
+    views.model_colours = r.model.colors;
+    views.truth_points = visibility_.points();
+    for (const sim::SurfacePoint& p : surface_) views.truth_rgb.push_back(p.rgb);
+    views.truth_seen = visibility_.seen();
+    for (std::string& name : write_model_views(views, out_dir_)) images->push_back(std::move(name));
+  }
 }
 
 }  // namespace aimbot::tools

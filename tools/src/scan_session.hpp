@@ -51,9 +51,10 @@ class ScanScoring {
   // Fuses the robot's scans and adds recon_* metrics to `report`.
   // T_world_est maps the robot's map frame into the world (evaluation only).
   // `robot_map` (the SLAM map, robot frame) is used for the slice check when
-  // given, else `truth_map`.
+  // given, else `truth_map`. The model's renders (model_views.hpp) are
+  // written to the run's folder and their names appended to `images`.
   void finish(const Eigen::Isometry3d& T_world_est, const hal::OccupancyGrid& truth_map, const hal::OccupancyGrid* robot_map,
-              double lidar_height_m, eval::MetricsReport& report) const;
+              double lidar_height_m, eval::MetricsReport& report, std::vector<std::string>* images = nullptr) const;
 
  private:
   ReconstructionRun run_;
@@ -61,6 +62,7 @@ class ScanScoring {
   const sim::Scene* scene_;
   sim::RgbdModel truth_camera_;  // the same rays as the camera, exact depth
   std::vector<float> true_depth_;
+  std::vector<sim::SurfacePoint> surface_;  // before visibility_, which is made from it
   eval::SurfaceVisibility visibility_;
   std::vector<Eigen::Isometry3d> truth_;
 };

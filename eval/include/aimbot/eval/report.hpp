@@ -30,10 +30,12 @@ struct TrajectoryLayer {
 void render_map_png(const hal::OccupancyGrid& grid, const std::vector<TrajectoryLayer>& layers,
                     const std::string& png_path, int max_side_px = 1200);
 
-// Writes a self-contained HTML page (inline CSS, no scripts): title, overall
-// PASS/FAIL banner, criteria table (pass green, fail red), metrics table in
-// insertion order, then the images, whose paths are relative to html_path's
-// folder. Text is HTML-escaped. Throws InputError if the file cannot be written.
+// Writes a self-contained HTML page (inline CSS, images embedded as data
+// URIs; one line of script appends "| images decoded: N/M" to the title once
+// loaded, for browser tests): title, overall PASS/FAIL banner, criteria table
+// (pass green, fail red), the images (paths relative to html_path's folder;
+// one not written is shown as such), then the metrics in insertion order.
+// Text is HTML-escaped. Throws InputError if the file cannot be written.
 void write_report_html(const std::string& html_path, const MetricsReport& report,
                        const std::vector<std::string>& png_files_relative, const std::string& title);
 
