@@ -5,6 +5,8 @@
 
 #include "aimbot/eval/map_metrics.hpp"
 #include "aimbot/eval/navigation_metrics.hpp"
+#include "aimbot/eval/report.hpp"
+#include "aimbot/eval/trajectory_metrics.hpp"
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/sim/groundtruth.hpp"
 
@@ -26,7 +28,8 @@ std::string note_lines(const char* title, const std::vector<stack::exploration::
 
 void score_mission(const stack::robot::Mission& mission, const Observer& obs, const sim::Simulator& sim, const hal::RobotDescription& robot,
                    const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map, const hal::OccupancyGrid& truth_grid,
-                   const hal::Pose2& start, double lidar_range_m, const std::string& out_dir, eval::MetricsReport& r) {
+                   const hal::Pose2& start, double lidar_range_m, const std::string& out_dir, eval::MetricsReport& r,
+                   std::vector<std::string>& images) {
   using stack::exploration::ExplorationStatus;
   const stack::exploration::Explorer& ex = mission.explorer();
   // The reachable area: where the body can be (table tops block it), swept
@@ -61,6 +64,28 @@ void score_mission(const stack::robot::Mission& mission, const Observer& obs, co
   r.set("exploration_blacklisted", static_cast<double>(ex.blacklist().size()));
   r.set("exploration_frontiers_left", static_cast<double>(ex.left_unexplored().size()));
   r.set("mission_time_s", sim.time());
+
+  // The built map with what the robot did on it, in its own frame: the
+  // true path (mapped into that frame by the judge), the exploration goals in
+  // the order given, and the scan tour.
+  const auto points = [](const auto& xy) {
+    std::vector<hal::StampedPose> out;
+    for (const Eigen::Vector2d& p : xy) {
+      hal::StampedPose s;
+      s.T.translation() = Eigen::Vector3d(p.x(), p.y(), 0.0);
+      out.push_back(s);
+    }
+    return out;
+  };
+  std::vector<Eigen::Vector2d> tour;
+  if (mission.scan_plan())
+    for (const auto& g : mission.scan_plan()->goals) tour.push_back(g.position_m);
+  eval::render_map_png(slam_map,
+                       {{"true path", eval::transform(T_world_map.inverse(), obs.truth()), {20, 140, 40}},
+                        {"exploration goals, in order", points(ex.goals_issued()), {230, 120, 0}},
+                        {"scan tour", points(tour), {40, 60, 220}}},
+                       out_dir + "/mission_map.png");
+  images.push_back("mission_map.png");
 
   std::string text = std::string("mission: ") + stack::robot::to_string(mission.phase()) +
                      (mission.failure().empty() ? "" : " (" + mission.failure() + ")") + "\n";

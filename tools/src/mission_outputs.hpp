@@ -1,10 +1,13 @@
 // Scoring a mission run (issue 12) against the truth: how much of the
 // reachable building the robot explored, its map, the exploration's path
 // and why it stopped; exploration.txt lists the stop reason, blacklisted and
-// unexplored frontiers. Evaluation code: the robot program is only read.
+// unexplored frontiers, and mission_map.png (appended to `images`) the built
+// map with the true path, the exploration goals and the tour. Evaluation
+// code: the robot program is only read.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -21,6 +24,7 @@ namespace aimbot::tools {
 // lidar_range_m what the map is judged seeable with.
 void score_mission(const stack::robot::Mission& mission, const Observer& obs, const sim::Simulator& sim,
                    const hal::RobotDescription& robot, const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map,
-                   const hal::OccupancyGrid& truth_grid, const hal::Pose2& start, double lidar_range_m, const std::string& out_dir, eval::MetricsReport& r);
+                   const hal::OccupancyGrid& truth_grid, const hal::Pose2& start, double lidar_range_m, const std::string& out_dir, eval::MetricsReport& r,
+                   std::vector<std::string>& images);
 
 }  // namespace aimbot::tools

@@ -156,7 +156,7 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
   if (scoring)
     scoring->finish(T_world_map, truth_grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), r, &rec.images);
   if (const stack::robot::Mission* mission = program.mission(); mission && robot_map) {
-    score_mission(*mission, obs, sim, robot, *robot_map, T_world_map, truth_grid, sc.start, sc.sim.lidar.range_max_m, rec.out_dir, r);
+    score_mission(*mission, obs, sim, robot, *robot_map, T_world_map, truth_grid, sc.start, sc.sim.lidar.range_max_m, rec.out_dir, r, rec.images);
     // The mission's figures under the names its issue gives them.
     for (const auto& [alias, name] : {std::pair{"ate_rmse_m", "slam_ate_se2_m"}, std::pair{"recon_completeness", "recon_completeness_2cm"}})
       if (const auto v = r.get(name)) r.set(alias, *v);

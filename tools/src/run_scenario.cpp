@@ -40,7 +40,7 @@ void clear_previous_outputs(const std::string& dir) {
   fs::create_directories(dir);
   for (const char* name : {"metrics.json", "report.html", "trajectories.png", "slam_map.png", "slam_map.yaml", "slam_map.pgm",
                            "slam_trajectory.tum", "groundtruth.tum", "odometry.tum", "robot_estimate.tum", "camera_groundtruth.tum", "plan.json",
-                           "plan.png", "navigation.png", "events.txt", "goals.csv", "exploration.txt", "collisions.csv", "model_view_1.png", "model_view_2.png",
+                           "plan.png", "navigation.png", "events.txt", "goals.csv", "exploration.txt", "collisions.csv", "mission_map.png", "model_view_1.png", "model_view_2.png",
                            "model_view_3.png", "error_view_1.png", "error_view_2.png", "error_view_3.png", "truth_view_1.png",
                            "truth_view_2.png", "truth_view_3.png", "scans", "reconstruction", "frames"})
     fs::remove_all(fs::path(dir) / name);
