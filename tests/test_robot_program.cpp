@@ -110,3 +110,40 @@ TEST(RobotProgram, RefusesABackendWithoutWhatItNeeds) {
 
 }  // namespace
 }  // namespace aimbot
+
+namespace aimbot::stack::robot {
+namespace {
+
+// A robot whose drives succeed at once and whose camera never delivers.
+class DeafCamera : public RobotActions {
+ public:
+  hal::Stamp t = 0.0;
+  hal::Stamp now() const override { return t; }
+  void navigate_to(const navigation::NavGoal&) override {}
+  navigation::NavStatus navigation_status() const override { return navigation::NavStatus::kSucceeded; }
+  std::string navigation_message() const override { return ""; }
+  void point_camera(double, double) override {}
+  bool camera_still() const override { return true; }
+  void capture_scan() override { pending = true; }
+  bool capture_pending() const override { return pending; }
+  bool pending = false;
+};
+
+TEST(ScanTour, AShotWhoseFrameNeverComesIsCountedAndTheTourEnds) {
+  ScanStop stop;
+  stop.shots = {{0.0, 0.0, 0.0}, {0.0, 0.5, 0.0}};
+  ScanTour tour({stop, stop}, 0.3);
+  DeafCamera robot;
+  for (int i = 0; i < 2000 && !tour.done(); ++i) {
+    tour.step(robot);
+    robot.t += 0.05;
+  }
+  ASSERT_TRUE(tour.done());
+  EXPECT_EQ(tour.stats().shots_failed, 4);
+  EXPECT_EQ(tour.stats().shots_taken, 0);
+  EXPECT_EQ(tour.stats().stops_reached, 2);
+  EXPECT_GE(robot.t, 4 * kCaptureTimeout_s);
+}
+
+}  // namespace
+}  // namespace aimbot::stack::robot

@@ -152,6 +152,7 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
     r.set("tour_stops_reached", t ? t->stats().stops_reached : 0);
     r.set("tour_stops_skipped", t ? t->stats().stops_skipped : 0);
     r.set("tour_shots", t ? t->stats().shots_taken : 0);
+    r.set("tour_shots_failed", t ? t->stats().shots_failed : 0);
   }
   if (scoring)
     scoring->finish(T_world_map, truth_grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), r, &rec.images);

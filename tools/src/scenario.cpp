@@ -116,6 +116,9 @@ void read_reconstruction(const CheckedYaml& y, Scenario& s) {
   // The robot saves the frames it is given (scripted captures) or the shots
   // it asked for (its own scan tour).
   auto& scans = s.robot.scans;
+  // A mission takes its shots whether or not this run fuses them.
+  if (s.mission.enabled && s.mission.options.scan && scans.mode == stack::robot::ScanSaving::kOff)
+    scans.mode = stack::robot::ScanSaving::kRequested;
   if (s.reconstruction.enabled && scans.mode == stack::robot::ScanSaving::kOff)
     scans.mode = (s.tour.enabled || s.mission.enabled) ? stack::robot::ScanSaving::kRequested : stack::robot::ScanSaving::kEveryFrame;
   if (scans.mode != stack::robot::ScanSaving::kOff && !s.sim.camera.enabled)

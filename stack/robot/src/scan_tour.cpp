@@ -64,12 +64,18 @@ void ScanTour::step(RobotActions& robot) {
       // No motion blur: the PTU at its angles and the base standing still.
       if (robot.camera_still() && robot.now() - settle_from_s_ >= settle_s_) {
         robot.capture_scan();
+        capture_from_s_ = robot.now();
         phase_ = Phase::kCapture;
       }
       break;
     case Phase::kCapture:
-      if (robot.capture_pending()) break;
-      ++stats_.shots_taken;
+      if (robot.capture_pending()) {
+        // A camera that never delivers does not hold the tour for ever.
+        if (robot.now() - capture_from_s_ < kCaptureTimeout_s) break;
+        ++stats_.shots_failed;
+      } else {
+        ++stats_.shots_taken;
+      }
       if (++shot_ >= stop.shots.size()) {
         next_stop();
         break;

@@ -1,7 +1,8 @@
 // The scan tour task: drive to each stop of a scan plan with the navigator,
 // turn the base to each shot's heading, point the pan-tilt unit, wait for it
 // to settle and save a scan. A stop the navigator cannot reach is skipped and
-// counted (its reason kept); the tour never waits for ever.
+// counted (its reason kept), and so is a shot whose frame never comes; the
+// tour never waits for ever.
 #pragma once
 
 #include <string>
@@ -45,8 +46,12 @@ class RobotActions {
 
 struct ScanTourStats {
   int stops = 0, stops_reached = 0, stops_skipped = 0, shots_taken = 0;
+  int shots_failed = 0;  // no frame within kCaptureTimeout_s of the request
   std::vector<std::string> skipped;  // "stop i: reason"
 };
+
+// How long a shot waits for its frame before it is counted as failed.
+inline constexpr double kCaptureTimeout_s = 5.0;
 
 class ScanTour {
  public:
@@ -66,7 +71,7 @@ class ScanTour {
   double settle_s_;
   std::size_t stop_ = 0, shot_ = 0;
   Phase phase_ = Phase::kStart;
-  hal::Stamp settle_from_s_ = 0.0;
+  hal::Stamp settle_from_s_ = 0.0, capture_from_s_ = 0.0;
   ScanTourStats stats_;
 };
 
