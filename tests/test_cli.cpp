@@ -126,12 +126,37 @@ TEST(Cli, VersionAndHelpOnEveryCommand) {
   const Result v = run("--version", dir);
   EXPECT_EQ(v.status, 0);
   EXPECT_EQ(v.out.rfind("aimbot ", 0), 0u) << v.out;
-  for (const char* cmd : {"run", "sense", "world", "slam", "slam-eval", "compare-pose", "plan", "reconstruct", "register"}) {
+  for (const char* cmd : {"run", "report", "sense", "world", "slam", "slam-eval", "compare-pose", "plan", "reconstruct", "register"}) {
     const Result h = run(std::string(cmd) + " --help", dir);
     EXPECT_EQ(h.status, 0) << cmd << ": " << h.err;
     EXPECT_NE(h.out.find(std::string("aimbot ") + cmd + " "), std::string::npos) << cmd << ": " << h.out;
   }
   expect_one_line_error(run("fly --help", dir), {"unknown command"});
+}
+
+}  // namespace
+
+namespace {
+
+// `aimbot report DIR` renders report.html again from metrics.json; a broken
+// metrics.json is a one-line error naming the file.
+TEST(Cli, ReportRendersAgainFromMetricsJson) {
+  const std::string dir = aimbot::test::temp_dir("report");
+  aimbot::test::write_file(dir + "/metrics.json",
+                           "{\"scenario\": \"x\", \"metrics\": {\"collisions\": 0, \"ate_rmse_m\": null},"
+                           " \"criteria\": [{\"metric\": \"collisions\", \"op\": \"==\", \"threshold\": 0}], \"images\": [\"gone.png\"]}\n");
+  const Result ok = run("report " + dir, dir);
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  const std::string html = aimbot::test::slurp(dir + "/report.html");
+  EXPECT_NE(html.find("PASSED"), std::string::npos);
+  EXPECT_NE(html.find("gone.png: not written"), std::string::npos);
+  aimbot::test::write_file(dir + "/metrics.json", "{\"scenario\": \"x\", \"metrics\": {\"collisions\": 1},"
+                                                  " \"criteria\": [{\"metric\": \"collisions\", \"op\": \"==\", \"threshold\": 0}]}\n");
+  EXPECT_EQ(run("report " + dir, dir).status, 1);
+  aimbot::test::write_file(dir + "/metrics.json", "{\"metrics\": {\"collisions\": \"many\"}}\n");
+  expect_one_line_error(run("report " + dir, dir), {"metrics.json", "metrics.collisions"});
+  aimbot::test::write_file(dir + "/metrics.json", "{\"metrics\": ");
+  expect_one_line_error(run("report " + dir, dir), {"metrics.json", "not JSON"});
 }
 
 }  // namespace

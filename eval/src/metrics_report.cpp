@@ -79,7 +79,7 @@ void evaluate_criteria(MetricsReport& report, const std::string& source_file) {
   }
 }
 
-void write_metrics_json(const MetricsReport& report, const std::string& path) {
+void write_metrics_json(const MetricsReport& report, const std::string& path, const std::vector<std::string>& images) {
   nlohmann::ordered_json j;
   j["scenario"] = report.scenario;
   j["passed"] = report.passed();
@@ -95,7 +95,49 @@ void write_metrics_json(const MetricsReport& report, const std::string& path) {
                         {"passed", c.passed}});
   }
   j["criteria"] = std::move(criteria);
+  j["images"] = images;
   io::write_file_atomic(path, j.dump(2) + "\n");
+}
+
+SavedMetrics read_metrics_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read file");
+  nlohmann::ordered_json j;
+  try {
+    j = nlohmann::ordered_json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not JSON (" + e.what() + ")");
+  }
+  const auto number = [&](const nlohmann::ordered_json& v, const std::string& key) {
+    if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!v.is_number()) throw input_error(path, key, "must be a number or null");
+    return v.get<double>();
+  };
+  const auto text = [&](const nlohmann::ordered_json& v, const std::string& key) {
+    if (!v.is_string()) throw input_error(path, key, "must be a string");
+    return v.get<std::string>();
+  };
+  if (!j.is_object()) throw input_error(path, "(top level)", "must be an object");
+  SavedMetrics out;
+  out.report.scenario = j.contains("scenario") ? text(j["scenario"], "scenario") : "";
+  if (!j.contains("metrics") || !j["metrics"].is_object()) throw input_error(path, "metrics", "must be an object");
+  for (const auto& [name, value] : j["metrics"].items()) out.report.set(name, number(value, "metrics." + name));
+  if (j.contains("criteria")) {
+    if (!j["criteria"].is_array()) throw input_error(path, "criteria", "must be a list");
+    for (std::size_t i = 0; i < j["criteria"].size(); ++i) {
+      const auto& c = j["criteria"][i];
+      const std::string key = "criteria[" + std::to_string(i) + "]";
+      if (!c.is_object() || !c.contains("metric") || !c.contains("op") || !c.contains("threshold"))
+        throw input_error(path, key, "needs metric, op and threshold");
+      out.report.criteria.push_back({text(c["metric"], key + ".metric"), text(c["op"], key + ".op"), number(c["threshold"], key + ".threshold")});
+    }
+  }
+  if (j.contains("images")) {
+    if (!j["images"].is_array()) throw input_error(path, "images", "must be a list");
+    for (std::size_t i = 0; i < j["images"].size(); ++i) out.images.push_back(text(j["images"][i], "images[" + std::to_string(i) + "]"));
+  }
+  evaluate_criteria(out.report, path);
+  return out;
 }
 
 }  // namespace aimbot::eval

@@ -17,6 +17,8 @@
 #include "compare_pose_command.hpp"
 #include "plan_command.hpp"
 #include "reconstruct_command.hpp"
+#include "aimbot/eval/metrics_report.hpp"
+#include "aimbot/eval/report.hpp"
 #include "register_command.hpp"
 #include "run_scenario.hpp"
 #include "slam_command.hpp"
@@ -30,6 +32,7 @@ namespace fs = std::filesystem;
 const char* kUsage =
     "usage:\n"
     "  aimbot run SCENARIO.yaml --out DIR [--seed N]\n"
+    "  aimbot report RUN_DIR                (report.html again from RUN_DIR/metrics.json and its images)\n"
     "  aimbot sense WORLD.sdf --pose X Y YAW_DEG --out DIR [--pan DEG] [--tilt DEG] [--seed N]\n"
     "  aimbot world export WORLD.sdf --out DIR [--resolution M] [--spacing M]\n"
     "  aimbot world generate --seed N --out FILE.sdf\n"
@@ -252,6 +255,14 @@ int main(int argc, char** argv) {
     if (cmd == "plan") return cmd_plan(argc, argv);
     if (cmd == "reconstruct") return cmd_reconstruct(argc, argv);
     if (cmd == "register") return cmd_register(argc, argv);
+    if (cmd == "report") {
+      if (argc != 3) throw InputError("command line: report takes one RUN_DIR");
+      const std::string dir = argv[2];
+      const aimbot::eval::SavedMetrics saved = aimbot::eval::read_metrics_json(dir + "/metrics.json");
+      aimbot::eval::write_report_html(dir + "/report.html", saved.report, saved.images, "AIMBot scenario: " + saved.report.scenario);
+      std::printf("report: %s/report.html\n", dir.c_str());
+      return saved.report.passed() ? 0 : 1;
+    }
     if (cmd == "compare-pose") {
       if (argc != 3) throw InputError("command line: compare-pose takes one SCENARIO.yaml");
       return aimbot::tools::compare_pose_command(argv[2]);

@@ -196,7 +196,7 @@ eval::MetricsReport score_replay(RunRecord& rec, const stack::robot::RobotProgra
 eval::MetricsReport finish_report(const Scenario& sc, const RunRecord& rec, eval::MetricsReport r) {
   for (const CriterionSpec& c : sc.criteria) r.criteria.push_back({c.metric, c.op, c.threshold, 0.0, false});
   eval::evaluate_criteria(r, sc.path);
-  eval::write_metrics_json(r, rec.out_dir + "/metrics.json");
+  eval::write_metrics_json(r, rec.out_dir + "/metrics.json", rec.images);
   eval::write_report_html(rec.out_dir + "/report.html", r, rec.images, "AIMBot scenario: " + sc.name);
   return r;
 }

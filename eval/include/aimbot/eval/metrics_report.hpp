@@ -57,6 +57,17 @@ void evaluate_criteria(MetricsReport& report, const std::string& source_file = "
 // order), "criteria": [{"metric", "op", "threshold", "value", "passed"}]}.
 // NaN/inf values are written as null. Temporary file + rename.
 // Throws InputError if the file cannot be written.
-void write_metrics_json(const MetricsReport& report, const std::string& path);
+// `images` (the report's images, relative to the file's folder) are listed
+// under "images" so that the report can be rendered again from the folder.
+void write_metrics_json(const MetricsReport& report, const std::string& path, const std::vector<std::string>& images = {});
+
+// What write_metrics_json wrote, criteria evaluated again on the metrics
+// (null values read as NaN). Throws InputError naming the file and the key
+// (or the JSON parser's position) on anything else.
+struct SavedMetrics {
+  MetricsReport report;
+  std::vector<std::string> images;
+};
+SavedMetrics read_metrics_json(const std::string& path);
 
 }  // namespace aimbot::eval
