@@ -173,6 +173,6 @@ TEST(Report, RendersPngAndEscapedHtml) {
   EXPECT_NE(h.find("<title>Run &lt;1&gt;</title>"), std::string::npos);
   EXPECT_NE(h.find("a&lt;b"), std::string::npos);
   EXPECT_NE(h.find("FAILED"), std::string::npos);
-  EXPECT_NE(h.find("<img src=\"map.png\""), std::string::npos);
+  EXPECT_NE(h.find("<img src=\"data:image/png;base64,iVBORw0KGgo"), std::string::npos);
   EXPECT_NE(h.find("&lt; 0.5"), std::string::npos);
 }
