@@ -112,13 +112,20 @@ TEST(Explorer, AFailedGoalIsBlacklistedWithItsReasonAndTheOtherFrontierTaken) {
   const ExplorerStep a = run.step(0.0, DriveOutcome::kNone);
   ASSERT_TRUE(a.go_to);
   EXPECT_LT(a.go_to->x_m, 1.0);
+  // Once: chosen again (the map may have moved under the goal).
+  const ExplorerStep again = run.step(2.0, DriveOutcome::kFailed, "no_path: blocked");
+  ASSERT_TRUE(again.go_to);
+  EXPECT_LT(again.go_to->x_m, 1.0);
+  EXPECT_TRUE(run.explorer.blacklist().empty());
+  // Twice at the same place: blacklisted with its reason, the other end taken.
   const ExplorerStep b = run.step(3.0, DriveOutcome::kFailed, "no_path: blocked");
   ASSERT_TRUE(b.go_to);
   EXPECT_GT(b.go_to->x_m, 3.0);
   ASSERT_EQ(run.explorer.blacklist().size(), 1u);
-  EXPECT_EQ(run.explorer.blacklist()[0].reason, "navigation failed: no_path: blocked");
-  // The east end fails too: nothing is left that can be reached, and the
-  // stop lists both with their reasons.
+  EXPECT_EQ(run.explorer.blacklist()[0].reason, "navigation failed twice: no_path: blocked");
+  // The east end fails too, twice: nothing is left that can be reached,
+  // and the stop lists both with their reasons.
+  ASSERT_TRUE(run.step(5.0, DriveOutcome::kFailed, "no_path: a person").go_to);
   run.step(6.0, DriveOutcome::kFailed, "no_path: a person");
   run.in.map_stamp = 7.0;
   const ExplorerStep c = run.step(7.5, DriveOutcome::kNone);

@@ -48,7 +48,18 @@ ExplorerStep Explorer::step(const ExplorerInput& in) {
   }
   if (target_) {
     if (in.drive == DriveOutcome::kFailed) {
-      blacklist_target("navigation failed: " + in.drive_message, in.now);
+      // Once may be the map moving under the goal (a wall found where the
+      // robot was to stand): choose again. Twice at the same place is the
+      // place.
+      const double r2 = options_.blacklist_radius_m * options_.blacklist_radius_m;
+      const bool again = std::any_of(failed_at_.begin(), failed_at_.end(), [&](const Eigen::Vector2d& p) { return (p - *target_).squaredNorm() <= r2; });
+      failed_at_.push_back(*target_);
+      if (again) {
+        blacklist_target("navigation failed twice: " + in.drive_message, in.now);
+      } else {
+        target_.reset();
+        drive_ended_s_ = in.now;
+      }
     } else if (in.drive == DriveOutcome::kSucceeded) {
       reached_ = target_;
       target_.reset();

@@ -9,9 +9,10 @@
 // oscillation between two similar frontiers), and re-aims within it as the
 // frontier recedes.
 //
-// A target the navigator fails to reach, one not reached within
-// goal_timeout_s, or one reached whose frontier the sensors did not clear, is
-// blacklisted with its reason (frontier cells within blacklist_radius_m are
+// A target the navigator fails to reach twice (once may be the growing map
+// putting a wall where the robot was to stand: it chooses again), one not
+// reached within goal_timeout_s, or one reached whose frontier the sensors
+// did not clear, is blacklisted with its reason (frontier cells within blacklist_radius_m are
 // then ignored): no frontier is chosen for ever, and one unreachable goal
 // does not end the exploration.
 //
@@ -108,7 +109,7 @@ class Explorer {
   hal::Stamp drive_ended_s_ = -std::numeric_limits<double>::infinity();
   std::optional<Eigen::Vector2d> reached_;  // checked for clearing on the next fresh map
   std::vector<FrontierNote> blacklist_, left_;
-  std::vector<Eigen::Vector2d> issued_;
+  std::vector<Eigen::Vector2d> issued_, failed_at_;
   int frontiers_seen_ = 0;
 };
 
