@@ -4,7 +4,7 @@
 # and fused, everything scored against the world's ground truth.
 name: mission_apartment
 description: Explore apartment with SLAM and frontiers, plan and drive the scan tour, reconstruct the coloured model.
-world: ../../worlds/apartment.sdf
+world: ../worlds/apartment.sdf
 seed: 1
 duration_s: 3000
 start: {x_m: 1.0, y_m: 4.75, yaw_deg: 0}
