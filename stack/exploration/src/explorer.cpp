@@ -79,9 +79,7 @@ void Explorer::evaluate(const ExplorerInput& in, ExplorerStep& out) {
   const costmap::GridFrame& f = in.known->frame();
   const std::vector<Frontier> frontiers = find_frontiers(*in.known, options_.min_frontier_length_m);
   frontiers_seen_ = static_cast<int>(frontiers.size());
-  auto centre = [&](std::uint32_t i) {
-    return f.center_of(static_cast<int>(i % static_cast<std::uint32_t>(f.width)), static_cast<int>(i / static_cast<std::uint32_t>(f.width)));
-  };
+  const auto centre = [&](std::uint32_t i) { return centre_of_index(f, i); };
   if (reached_ && in.map_stamp > drive_ended_s_) {
     const double r2 = options_.blacklist_radius_m * options_.blacklist_radius_m;
     for (const Frontier& fr : frontiers)
@@ -106,7 +104,8 @@ void Explorer::evaluate(const ExplorerInput& in, ExplorerStep& out) {
       if (target_ && (p - *target_).norm() <= options_.track_radius_m) tracked = true;
       if (blacklisted(p)) continue;
       ++remaining;
-      const int col = static_cast<int>(i % static_cast<std::uint32_t>(f.width)), row = static_cast<int>(i / static_cast<std::uint32_t>(f.width));
+      const Eigen::Vector2i cr = cell_of_index(f, i);
+    const int col = cr.x(), row = cr.y();
       for (int dr = -k; dr <= k; ++dr)
         for (int dc = -k; dc <= k; ++dc) {
           if (dr * dr + dc * dc > k * k || !f.contains(col + dc, row + dr)) continue;

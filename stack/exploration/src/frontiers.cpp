@@ -38,7 +38,8 @@ std::vector<Frontier> find_frontiers(const Costmap& known, double min_length_m) 
       const std::uint32_t i = stack.back();
       stack.pop_back();
       fr.cells.push_back(i);
-      const int col = static_cast<int>(i % static_cast<std::uint32_t>(f.width)), row = static_cast<int>(i / static_cast<std::uint32_t>(f.width));
+      const Eigen::Vector2i cr = cell_of_index(f, i);
+    const int col = cr.x(), row = cr.y();
       for (int dr = -1; dr <= 1; ++dr)
         for (int dc = -1; dc <= 1; ++dc) {
           const int cc = col + dc, rr = row + dr;
@@ -52,7 +53,7 @@ std::vector<Frontier> find_frontiers(const Costmap& known, double min_length_m) 
     fr.length_m = static_cast<double>(fr.cells.size()) * f.resolution_m;
     if (fr.length_m < min_length_m) continue;
     for (std::uint32_t i : fr.cells)
-      fr.centroid_m += f.center_of(static_cast<int>(i % static_cast<std::uint32_t>(f.width)), static_cast<int>(i / static_cast<std::uint32_t>(f.width)));
+      fr.centroid_m += centre_of_index(f, i);
     fr.centroid_m /= static_cast<double>(fr.cells.size());
     out.push_back(std::move(fr));
   }
@@ -84,7 +85,8 @@ std::vector<float> path_distances(const Costmap& inflated, const Eigen::Vector2d
     const auto [d, i] = open.top();
     open.pop();
     if (d > dist[i]) continue;
-    const int col = static_cast<int>(i % static_cast<std::uint32_t>(f.width)), row = static_cast<int>(i / static_cast<std::uint32_t>(f.width));
+    const Eigen::Vector2i cr = cell_of_index(f, i);
+    const int col = cr.x(), row = cr.y();
     const bool here_blocked = !passable(c[i]);
     for (int dr = -1; dr <= 1; ++dr)
       for (int dc = -1; dc <= 1; ++dc) {

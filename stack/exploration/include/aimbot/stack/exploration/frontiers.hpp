@@ -16,6 +16,17 @@
 
 namespace aimbot::stack::exploration {
 
+// The column and row of cell index i of `f`.
+inline Eigen::Vector2i cell_of_index(const costmap::GridFrame& f, std::uint32_t i) {
+  const auto w = static_cast<std::uint32_t>(f.width);
+  return {static_cast<int>(i % w), static_cast<int>(i / w)};
+}
+
+inline Eigen::Vector2d centre_of_index(const costmap::GridFrame& f, std::uint32_t i) {
+  const Eigen::Vector2i c = cell_of_index(f, i);
+  return f.center_of(c.x(), c.y());
+}
+
 struct Frontier {
   std::vector<std::uint32_t> cells;          // indices into the frame
   Eigen::Vector2d centroid_m = Eigen::Vector2d::Zero();
