@@ -13,6 +13,7 @@ add_library(aimbot_tools
   src/scripted_harness.cpp
   src/observer.cpp
   src/goal_harness.cpp
+  src/progress.cpp
   src/run_outputs.cpp
   src/mission_outputs.cpp
   src/model_views.cpp

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages AIMBot needs (only those missing), then
 # configures and builds it in ./build (Release, ccache when present).
+# AIMBOT_BUILD_TARGETS limits the build to some targets (default: all).
 # Idempotent: a second run installs nothing and rebuilds only what changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -31,4 +32,8 @@ fi
 
 JOBS="${AIMBOT_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${AIMBOT_DATA_DIR:+-DAIMBOT_DATA_DIR="$AIMBOT_DATA_DIR"} >/dev/null
-cmake --build build -j "$JOBS"
+# AIMBOT_BUILD_TARGETS: only these (the quickstart builds just the command).
+read -r -a targets <<< "${AIMBOT_BUILD_TARGETS:-}"
+target_args=()
+((${#targets[@]})) && target_args=(--target "${targets[@]}")
+cmake --build build -j "$JOBS" "${target_args[@]}"

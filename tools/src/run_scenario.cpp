@@ -16,6 +16,7 @@
 #include "frame_io.hpp"
 #include "goal_harness.hpp"
 #include "observer.hpp"
+#include "progress.hpp"
 #include "run_outputs.hpp"
 #include "scripted_harness.hpp"
 
@@ -111,8 +112,17 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   FrameWriter frames(opt.out_dir + "/frames", sc.capture.save_frames);
   std::size_t frames_seen = 0;
   bool kidnapped = false, done = false;
+  ProgressDisplay progress(stderr, ProgressDisplay::detect(stderr, opt.quiet));
+  double progress_sim_s = -1.0;
 
   while (sim.time() < sc.duration_s) {
+    if (sim.time() - progress_sim_s >= 0.1) {
+      progress_sim_s = sim.time();
+      ProgressState ps = describe_progress(program, goals.get());
+      ps.sim_s = sim.time();
+      ps.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+      progress.update(ps);
+    }
     if (scripted) {
       scripted->step();
       done = scripted->done() && sim.time() > 0.0;
@@ -151,6 +161,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
       if (scripted) scripted->resume_at(static_cast<std::size_t>(sc.kidnap.resume_waypoint));
     }
   }
+  progress.finish();
   program.finish();
   observer.close();
 
