@@ -126,7 +126,7 @@ TEST(Cli, VersionAndHelpOnEveryCommand) {
   const Result v = run("--version", dir);
   EXPECT_EQ(v.status, 0);
   EXPECT_EQ(v.out.rfind("aimbot ", 0), 0u) << v.out;
-  for (const char* cmd : {"run", "report", "sense", "world", "slam", "slam-eval", "compare-pose", "plan", "reconstruct", "register"}) {
+  for (const char* cmd : {"run", "sweep", "report", "sense", "world", "slam", "slam-eval", "compare-pose", "plan", "reconstruct", "register"}) {
     const Result h = run(std::string(cmd) + " --help", dir);
     EXPECT_EQ(h.status, 0) << cmd << ": " << h.err;
     EXPECT_NE(h.out.find(std::string("aimbot ") + cmd + " "), std::string::npos) << cmd << ": " << h.out;

@@ -14,6 +14,8 @@ add_library(aimbot_tools
   src/observer.cpp
   src/goal_harness.cpp
   src/progress.cpp
+  src/sweep_command.cpp
+  src/sweep_summary.cpp
   src/run_outputs.cpp
   src/mission_outputs.cpp
   src/model_views.cpp

@@ -1,6 +1,8 @@
 // The `aimbot` command. Exit status: 0 success (a run whose criteria all
 // passed), 1 a run that failed a criterion, 2 bad input (one line on stderr
 // naming the file and key), 3 an internal error.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -23,6 +25,7 @@
 #include "run_scenario.hpp"
 #include "slam_command.hpp"
 #include "slam_eval_command.hpp"
+#include "sweep_command.hpp"
 
 namespace {
 
@@ -31,7 +34,8 @@ namespace fs = std::filesystem;
 
 const char* kUsage =
     "usage:\n"
-    "  aimbot run SCENARIO.yaml --out DIR [--seed N]\n"
+    "  aimbot run SCENARIO.yaml --out DIR [--seed N] [--world WORLD.sdf --start X Y YAW_DEG] [--quiet]\n"
+    "  aimbot sweep SCENARIO.yaml --out DIR [--seeds 1-20] [--worlds 1-5] [--jobs N]   (worlds: generator seeds)\n"
     "  aimbot report RUN_DIR                (report.html again from RUN_DIR/metrics.json and its images)\n"
     "  aimbot sense WORLD.sdf --pose X Y YAW_DEG --out DIR [--pan DEG] [--tilt DEG] [--seed N]\n"
     "  aimbot world export WORLD.sdf --out DIR [--resolution M] [--spacing M]\n"
@@ -101,9 +105,19 @@ std::uint64_t parse_seed(const Args& a) {
 }
 
 int cmd_run(int argc, char** argv) {
-  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}});
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}, {"--world", 1}, {"--start", 3}});
   if (a.positional.size() != 1) throw InputError("command line: run takes one SCENARIO.yaml");
-  const aimbot::tools::Scenario sc = aimbot::tools::load_scenario(a.positional[0]);
+  aimbot::tools::Scenario sc = aimbot::tools::load_scenario(a.positional[0]);
+  // Another world for the same task (a sweep over generated worlds): its
+  // start pose comes with it.
+  if (a.flag("--world") != nullptr) {
+    const auto* start = a.flag("--start");
+    if (!start) throw InputError("command line: --world needs --start X Y YAW_DEG");
+    sc.world_path = a.need("--world");
+    sc.start = {Args::parse((*start)[0], "--start"), Args::parse((*start)[1], "--start"), Args::parse((*start)[2], "--start") * M_PI / 180.0};
+  } else if (a.flag("--start")) {
+    throw InputError("command line: --start goes with --world");
+  }
   aimbot::tools::RunOptions opt;
   opt.out_dir = a.need("--out");
   if (a.flag("--seed")) opt.seed = parse_seed(a);
@@ -115,6 +129,21 @@ int cmd_run(int argc, char** argv) {
     std::printf("  [%s] %s %s %g (value %g)\n", c.passed ? "pass" : "FAIL", c.metric.c_str(), c.op.c_str(), c.threshold, c.value);
   std::printf("report: %s\n", (fs::path(opt.out_dir) / "report.html").string().c_str());
   return report.passed() ? 0 : 1;
+}
+
+int cmd_sweep(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--seeds", 1}, {"--worlds", 1}, {"--jobs", 1}});
+  if (a.positional.size() != 1) throw InputError("command line: sweep takes one SCENARIO.yaml");
+  aimbot::tools::SweepOptions o;
+  o.scenario_path = a.positional[0];
+  o.out_dir = a.need("--out");
+  if (a.flag("--seeds")) o.seeds = aimbot::tools::parse_number_list(a.need("--seeds"), "--seeds");
+  if (a.flag("--worlds")) o.worlds = aimbot::tools::parse_number_list(a.need("--worlds"), "--worlds");
+  const double jobs = a.number("--jobs", 1);
+  if (jobs != std::floor(jobs)) throw InputError("command line: --jobs must be a whole number");
+  o.jobs = static_cast<int>(std::clamp(jobs, 0.0, 1000.0));
+  o.exe = fs::read_symlink("/proc/self/exe").string();
+  return aimbot::tools::sweep_command(o);
 }
 
 int cmd_sense(int argc, char** argv) {
@@ -248,6 +277,7 @@ int main(int argc, char** argv) {
     }
   try {
     if (cmd == "run") return cmd_run(argc, argv);
+    if (cmd == "sweep") return cmd_sweep(argc, argv);
     if (cmd == "sense") return cmd_sense(argc, argv);
     if (cmd == "world") return cmd_world(argc, argv);
     if (cmd == "slam") return cmd_slam(argc, argv);
