@@ -8,6 +8,7 @@ add_library(aimbot_eval
   src/trajectory_metrics.cpp
   src/metrics_report.cpp
   src/report.cpp
+  src/plot.cpp
   src/slam_benchmark.cpp
   src/map_metrics.cpp
   src/model_metrics.cpp

@@ -14,11 +14,15 @@ endfunction()
 aimbot_test(test_io test_map_io.cpp test_tum.cpp)
 target_link_libraries(test_io PRIVATE aimbot_io)
 
-aimbot_test(test_eval test_trajectory_metrics.cpp test_metrics_report.cpp)
+aimbot_test(test_eval test_trajectory_metrics.cpp test_metrics_report.cpp test_map_metrics.cpp)
 target_link_libraries(test_eval PRIVATE aimbot_eval nlohmann_json::nlohmann_json)
 
 aimbot_test(test_render test_render.cpp)
 target_link_libraries(test_render PRIVATE aimbot_eval opencv_core opencv_imgcodecs)
+
+# PNG line plots and bar charts for the report.
+aimbot_test(test_plot test_plot.cpp)
+target_link_libraries(test_plot PRIVATE aimbot_eval opencv_core opencv_imgcodecs)
 
 # The report page in headless Chromium, and the error heat map (issue 12).
 aimbot_test(test_report_browser test_report_browser.cpp)

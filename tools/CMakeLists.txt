@@ -18,6 +18,7 @@ add_library(aimbot_tools
   src/sweep_summary.cpp
   src/run_outputs.cpp
   src/mission_outputs.cpp
+  src/mission_timeline.cpp
   src/model_views.cpp
   src/plan_command.cpp
   src/plan_scenario.cpp

@@ -83,4 +83,30 @@ double explored_fraction(const hal::OccupancyGrid& area, const hal::OccupancyGri
   return total > 0 ? known / total : std::nan("");
 }
 
+std::vector<std::array<std::uint8_t, 3>> map_comparison_rgb(const hal::OccupancyGrid& truth, const hal::OccupancyGrid& est,
+                                                            const Eigen::Isometry3d& T_truth_est) {
+  using C = MapComparisonColours;
+  std::vector<std::array<std::uint8_t, 3>> rgb(est.cells.size(), C::kUnknown);
+  const auto near = [](const hal::OccupancyGrid& g, const Eigen::Vector2d& p, int want) {
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc)
+        if (label(lookup(g, p, dc, dr)) == want) return true;
+    return false;
+  };
+  for (int r = 0; r < est.height; ++r)
+    for (int c = 0; c < est.width; ++c) {
+      const Eigen::Vector3d p_est(est.origin.x_m + (c + 0.5) * est.resolution_m, est.origin.y_m + (r + 0.5) * est.resolution_m, 0.0);
+      const Eigen::Vector2d p_truth = (T_truth_est * p_est).head<2>();
+      const int e = label(est.at(c, r)), t = label(lookup(truth, p_truth));
+      auto& out = rgb[static_cast<std::size_t>(r) * est.width + c];
+      if (e == 100)
+        out = near(truth, p_truth, 100) ? C::kWall : C::kFalseWall;
+      else if (e == 0)
+        out = t == 100 && !near(est, p_est.head<2>(), 100) ? C::kMissedWall : C::kFree;
+      else if (t == 0)
+        out = C::kUnexplored;  // (an unknown true wall, e.g. inside a cabinet, stays grey)
+    }
+  return rgb;
+}
+
 }  // namespace aimbot::eval

@@ -28,19 +28,24 @@ bool faces_inside(const SurfaceSample& s, const hal::OccupancyGrid& g) {
   return c >= 0 && r >= 0 && c < g.width && r < g.height && g.at(c, r) >= 0;
 }
 
+bool is_wall(const SurfaceSample& sp, const CoverageCamera& camera, const hal::OccupancyGrid& g) {
+  if (std::abs(sp.normal.z()) >= 0.3f || sp.position_m.z() < 0.0f || sp.position_m.z() > camera.wall_height_m) return false;
+  return faces_inside(sp, g);
+}
+
 }  // namespace
 
-PlanCoverage plan_coverage(const std::vector<SurfaceSample>& samples, const hal::OccupancyGrid& truth_grid,
-                           const Eigen::Vector2d& start_m, double robot_radius_m, const CoverageCamera& camera,
-                           const std::vector<Eigen::Isometry3d>& T_world_shots, const AnyVisible& any_visible) {
-  PlanCoverage out;
+std::vector<std::uint8_t> scannable_walls(const std::vector<SurfaceSample>& samples, const hal::OccupancyGrid& truth_grid,
+                                          const Eigen::Vector2d& start_m, double robot_radius_m, const CoverageCamera& camera,
+                                          const AnyVisible& any_visible) {
+  std::vector<std::uint8_t> mask(samples.size(), 0);
   const std::vector<Eigen::Vector3f> ref = viewpoints(truth_grid, start_m, robot_radius_m, camera.height_m);
-  const double th = std::tan(0.5 * camera.hfov_rad), tv = std::tan(0.5 * camera.vfov_rad), half_v = 0.5 * camera.vfov_rad;
+  const double half_v = 0.5 * camera.vfov_rad;
   std::vector<Eigen::Vector3f> origins;
-  for (const SurfaceSample& sp : samples) {
-    if (std::abs(sp.normal.z()) >= 0.3f || sp.position_m.z() < 0.0f || sp.position_m.z() > camera.wall_height_m) continue;
-    if (!faces_inside(sp, truth_grid)) continue;
-    ++out.wall_points;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const SurfaceSample& sp = samples[i];
+    if (!is_wall(sp, camera, truth_grid)) continue;
+    mask[i] = 1;
     const Eigen::Vector3f p = sp.position_m + 0.005f * sp.normal;  // just off the surface
     origins.clear();
     for (const Eigen::Vector3f& o : ref) {
@@ -55,8 +60,24 @@ PlanCoverage plan_coverage(const std::vector<SurfaceSample>& samples, const hal:
       }
       if (ok) origins.push_back(o);
     }
-    if (!any_visible(p, origins)) continue;
+    if (any_visible(p, origins)) mask[i] = 2;
+  }
+  return mask;
+}
+
+PlanCoverage plan_coverage(const std::vector<SurfaceSample>& samples, const hal::OccupancyGrid& truth_grid,
+                           const Eigen::Vector2d& start_m, double robot_radius_m, const CoverageCamera& camera,
+                           const std::vector<Eigen::Isometry3d>& T_world_shots, const AnyVisible& any_visible) {
+  PlanCoverage out;
+  const std::vector<std::uint8_t> mask = scannable_walls(samples, truth_grid, start_m, robot_radius_m, camera, any_visible);
+  const double th = std::tan(0.5 * camera.hfov_rad), tv = std::tan(0.5 * camera.vfov_rad);
+  std::vector<Eigen::Vector3f> origins;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (mask[i] == 0) continue;
+    ++out.wall_points;
+    if (mask[i] != 2) continue;
     ++out.scannable_points;
+    const Eigen::Vector3f p = samples[i].position_m + 0.005f * samples[i].normal;
     origins.clear();
     for (const Eigen::Isometry3d& T : T_world_shots) {
       const Eigen::Vector3d q = T.inverse() * p.cast<double>();

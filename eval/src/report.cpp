@@ -109,27 +109,30 @@ std::string format_value(double v) {
 }  // namespace
 
 void render_map_png(const hal::OccupancyGrid& grid_in, const std::vector<TrajectoryLayer>& layers,
-                    const std::string& png_path, int max_side_px) {
+                    const std::string& png_path, int max_side_px, const std::vector<std::array<std::uint8_t, 3>>* cell_rgb) {
   AIMBOT_CHECK(max_side_px >= 64, "max_side_px must be >= 64");
   const bool empty = grid_in.width <= 0 || grid_in.height <= 0;
   const hal::OccupancyGrid grid = empty ? canvas_for(layers) : grid_in;
   AIMBOT_CHECK(grid.cells.size() == static_cast<std::size_t>(grid.width) * grid.height, "cells.size() != width*height");
 
-  // Cells -> grey, flipping rows so the highest y is the top image row.
-  cv::Mat cells(grid.height, grid.width, CV_8UC1);
+  const bool coloured = cell_rgb && !empty;
+  AIMBOT_CHECK(!coloured || cell_rgb->size() == grid.cells.size(), "cell_rgb.size() != width*height");
+  // Cells -> grey (or the given colours), flipping rows so the highest y is
+  // the top image row.
+  cv::Mat cells(grid.height, grid.width, CV_8UC3);
   for (int row = 0; row < grid.height; ++row)
     for (int col = 0; col < grid.width; ++col) {
       const int v = grid.at(col, row);
-      cells.at<std::uint8_t>(grid.height - 1 - row, col) =
-          static_cast<std::uint8_t>(v < 0 ? 205 : 255 - std::min(v, 100) * 255 / 100);
+      const auto grey = static_cast<std::uint8_t>(v < 0 ? 205 : 255 - std::min(v, 100) * 255 / 100);
+      const std::array<std::uint8_t, 3> rgb =
+          coloured ? (*cell_rgb)[static_cast<std::size_t>(row) * grid.width + col] : std::array<std::uint8_t, 3>{grey, grey, grey};
+      cells.at<cv::Vec3b>(grid.height - 1 - row, col) = cv::Vec3b(rgb[2], rgb[1], rgb[0]);
     }
   const double px_per_cell = static_cast<double>(max_side_px) / std::max(grid.width, grid.height);
   const cv::Size size(std::max(1, cvRound(grid.width * px_per_cell)), std::max(1, cvRound(grid.height * px_per_cell)));
-  cv::Mat grey;
-  // Nearest keeps cells crisp when enlarging; area averaging keeps thin walls when shrinking.
-  cv::resize(cells, grey, size, 0, 0, px_per_cell >= 1.0 ? cv::INTER_NEAREST : cv::INTER_AREA);
   cv::Mat img;
-  cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
+  // Nearest keeps cells crisp when enlarging; area averaging keeps thin walls when shrinking.
+  cv::resize(cells, img, size, 0, 0, px_per_cell >= 1.0 ? cv::INTER_NEAREST : cv::INTER_AREA);
 
   const Projection proj{grid.origin, px_per_cell / grid.resolution_m, size.height};
   const double font = std::clamp(size.width / 1600.0, 0.45, 1.2);
@@ -137,7 +140,7 @@ void render_map_png(const hal::OccupancyGrid& grid_in, const std::vector<Traject
   const int marker = 3 * thick + 2;
 
   for (const TrajectoryLayer& l : layers) {
-    if (l.poses.empty()) continue;
+    if (l.poses.empty()) continue;  // a legend entry only
     std::vector<cv::Point> pts;
     pts.reserve(l.poses.size());
     for (const auto& p : l.poses) pts.push_back(fixed(proj(p.T.translation())));

@@ -26,21 +26,19 @@ std::string note_lines(const char* title, const std::vector<stack::exploration::
 
 }  // namespace
 
-void score_mission(const stack::robot::Mission& mission, const Observer& obs, const sim::Simulator& sim, const hal::RobotDescription& robot,
+void score_mission(const stack::robot::Mission& mission, const Observer& obs, const MissionTimeline& timeline, const sim::Simulator& sim, const hal::RobotDescription& robot,
                    const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map, const hal::OccupancyGrid& truth_grid,
                    const hal::Pose2& start, double lidar_range_m, const std::string& out_dir, eval::MetricsReport& r,
                    std::vector<std::string>& images) {
   using stack::exploration::ExplorationStatus;
   const stack::exploration::Explorer& ex = mission.explorer();
-  // The reachable area: where the body can be (table tops block it), swept
-  // by its radius, from the true start.
-  const hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
-  const eval::TruthPaths paths(body, robot.body_radius_m);
-  const hal::OccupancyGrid area = paths.reachable_area(Eigen::Vector2d(start.x_m, start.y_m), robot.body_radius_m);
+  const hal::OccupancyGrid& area = timeline.reachable_area();
   r.set("mission_completed", mission.phase() == stack::robot::MissionPhase::kDone ? 1.0 : 0.0);
   r.set("explored_fraction", eval::explored_fraction(area, slam_map, T_world_map));
   // The map judged on what a LiDAR could see from anywhere the robot can
   // go (a solid cabinet's inside is no mapping error; a room never entered is).
+  const hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
+  const eval::TruthPaths paths(body, robot.body_radius_m);
   const hal::OccupancyGrid centres = paths.reachable_area(Eigen::Vector2d(start.x_m, start.y_m), 0.0);
   std::vector<hal::StampedPose> vantage;
   const int every = std::max(1, static_cast<int>(std::lround(0.5 / centres.resolution_m)));
@@ -80,12 +78,20 @@ void score_mission(const stack::robot::Mission& mission, const Observer& obs, co
   std::vector<Eigen::Vector2d> tour;
   if (mission.scan_plan())
     for (const auto& g : mission.scan_plan()->goals) tour.push_back(g.position_m);
+  using C = eval::MapComparisonColours;
+  const std::vector<std::array<std::uint8_t, 3>> cells = eval::map_comparison_rgb(truth_grid, slam_map, T_world_map);
   eval::render_map_png(slam_map,
                        {{"true path", eval::transform(T_world_map.inverse(), obs.truth()), {20, 140, 40}},
-                        {"exploration goals, in order", points(ex.goals_issued()), {230, 120, 0}},
-                        {"scan tour", points(tour), {40, 60, 220}}},
-                       out_dir + "/mission_map.png");
+                        {"robot's estimate of its path", obs.robot_map_poses(), {150, 60, 170}},
+                        {"exploration goals (frontiers), in order", points(ex.goals_issued()), {230, 120, 0}},
+                        {"scan tour", points(tour), {40, 60, 220}},
+                        {"built wall, true wall (black)", {}, C::kWall},
+                        {"built wall the truth lacks", {}, C::kFalseWall},
+                        {"true wall the map calls free", {}, C::kMissedWall},
+                        {"true free space left unknown", {}, C::kUnexplored}},
+                       out_dir + "/mission_map.png", 1200, &cells);
   images.push_back("mission_map.png");
+  timeline.write_plots(obs, mission.explore_ended_s(), out_dir, images);
 
   std::string text = std::string("mission: ") + stack::robot::to_string(mission.phase()) +
                      (mission.failure().empty() ? "" : " (" + mission.failure() + ")") + "\n";

@@ -2,7 +2,8 @@
 // reachable building the robot explored, its map, the exploration's path
 // and why it stopped; exploration.txt lists the stop reason, blacklisted and
 // unexplored frontiers, and mission_map.png (appended to `images`) the built
-// map with the true path, the exploration goals and the tour. Evaluation
+// map over the true map with the true and estimated paths, the exploration
+// goals and the tour; the timeline's plots (coverage, pose error over time). Evaluation
 // code: the robot program is only read.
 #pragma once
 
@@ -15,6 +16,7 @@
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/sim/simulator.hpp"
 #include "aimbot/stack/robot/mission.hpp"
+#include "mission_timeline.hpp"
 #include "observer.hpp"
 
 namespace aimbot::tools {
@@ -22,7 +24,7 @@ namespace aimbot::tools {
 // `slam_map` in the robot's map frame, which is T_world_map in the world;
 // `truth_grid` the world's LiDAR-height grid; `start` the true start;
 // lidar_range_m what the map is judged seeable with.
-void score_mission(const stack::robot::Mission& mission, const Observer& obs, const sim::Simulator& sim,
+void score_mission(const stack::robot::Mission& mission, const Observer& obs, const MissionTimeline& timeline, const sim::Simulator& sim,
                    const hal::RobotDescription& robot, const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map,
                    const hal::OccupancyGrid& truth_grid, const hal::Pose2& start, double lidar_range_m, const std::string& out_dir, eval::MetricsReport& r,
                    std::vector<std::string>& images);

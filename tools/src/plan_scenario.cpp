@@ -21,8 +21,8 @@ struct Eye {
   Eigen::Vector3f origin;
 };
 
-// Batched occlusion test: is the surface point visible from each origin?
-// A hit no nearer than the point (minus a tolerance) counts as visible.
+}  // namespace
+
 bool any_visible(const sim::Raycaster& rc, const Eigen::Vector3f& p, const std::vector<Eigen::Vector3f>& origins) {
   for (std::size_t k = 0; k < origins.size(); k += 8) {
     const int n = static_cast<int>(std::min<std::size_t>(8, origins.size() - k));
@@ -37,10 +37,12 @@ bool any_visible(const sim::Raycaster& rc, const Eigen::Vector3f& p, const std::
     sim::RayHit hits[8];
     rc.cast8(o, d, n, 0.0f, 50.0f, false, hits);
     for (int i = 0; i < n; ++i)
-      if (!(hits[i].distance_m < len[i] - 0.02f)) return true;
+      if (!(hits[i].distance_m < len[i] - kOcclusionTolerance_m)) return true;
   }
   return false;
 }
+
+namespace {
 
 }  // namespace
 

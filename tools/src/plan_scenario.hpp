@@ -8,18 +8,27 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
 #include "aimbot/eval/metrics_report.hpp"
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/hal/types.hpp"
+#include "aimbot/sim/raycaster.hpp"
 #include "aimbot/sim/scene.hpp"
 #include "aimbot/sim/sensors.hpp"
 #include "aimbot/stack/planning/scan_plan.hpp"
 #include "aimbot/io/checked_yaml.hpp"
 
 namespace aimbot::tools {
+
+// Batched occlusion test in the true world: is the surface point p visible
+// from at least one origin? A hit no nearer than p (minus 4 mm) counts. The
+// caller puts p just off its surface (5 mm along the normal), so the surface
+// itself is never nearer; a poster 1.5 cm proud of a wall hides the wall.
+inline constexpr float kOcclusionTolerance_m = 0.004f;
+bool any_visible(const sim::Raycaster& rc, const Eigen::Vector3f& p, const std::vector<Eigen::Vector3f>& origins);
 
 struct PlanScenarioSpec {
   bool enabled = false;

@@ -5,12 +5,14 @@
 #include <fstream>
 
 #include "aimbot/eval/map_metrics.hpp"
+#include "aimbot/hal/error.hpp"
 #include "aimbot/eval/navigation_metrics.hpp"
 #include "aimbot/eval/report.hpp"
 #include "aimbot/eval/trajectory_metrics.hpp"
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/io/tum.hpp"
+#include "mission_timeline.hpp"
 #include "mission_outputs.hpp"
 #include "plan_scenario.hpp"
 
@@ -111,7 +113,7 @@ void write_events(const stack::robot::RobotProgram& program, const std::string& 
 eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Simulator& sim, const hal::RobotDescription& robot,
                               const hal::OccupancyGrid& truth_grid, const stack::robot::RobotProgram& program,
                               const Observer& obs, const GoalHarness* goals, const ScanScoring* scoring,
-                              const stack::planning::ScanPlan* tour_plan) {
+                              const stack::planning::ScanPlan* tour_plan, const MissionTimeline* timeline) {
   eval::MetricsReport r;
   r.scenario = sc.name;
   io::write_tum(rec.out_dir + "/groundtruth.tum", obs.truth());
@@ -157,9 +159,13 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
   if (scoring)
     scoring->finish(T_world_map, truth_grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), r, &rec.images);
   if (const stack::robot::Mission* mission = program.mission(); mission && robot_map) {
-    score_mission(*mission, obs, sim, robot, *robot_map, T_world_map, truth_grid, sc.start, sc.sim.lidar.range_max_m, rec.out_dir, r, rec.images);
+    AIMBOT_CHECK(timeline != nullptr, "a mission run keeps its timeline");
+    score_mission(*mission, obs, *timeline, sim, robot, *robot_map, T_world_map, truth_grid, sc.start, sc.sim.lidar.range_max_m, rec.out_dir, r,
+                  rec.images);
     // The mission's figures under the names its issue gives them.
-    for (const auto& [alias, name] : {std::pair{"ate_rmse_m", "slam_ate_se2_m"}, std::pair{"recon_completeness", "recon_completeness_2cm"}})
+    // Completeness of all the scannable wall surface, not only of what the
+    // shots saw.
+    for (const auto& [alias, name] : {std::pair{"ate_rmse_m", "slam_ate_se2_m"}, std::pair{"recon_completeness", "recon_wall_completeness"}})
       if (const auto v = r.get(name)) r.set(alias, *v);
     r.set("wall_time_s", rec.wall_s);
   }

@@ -17,6 +17,8 @@
 
 namespace aimbot::tools {
 
+class MissionTimeline;
+
 struct RunRecord {
   std::string name, out_dir;
   double wall_s = 0.0, sim_time_s = 0.0;
@@ -27,7 +29,7 @@ struct RunRecord {
 eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Simulator& sim, const hal::RobotDescription& robot,
                               const hal::OccupancyGrid& truth_grid, const stack::robot::RobotProgram& program,
                               const Observer& observer, const GoalHarness* goals, const ScanScoring* scoring,
-                              const stack::planning::ScanPlan* tour_plan);
+                              const stack::planning::ScanPlan* tour_plan, const MissionTimeline* timeline = nullptr);
 
 eval::MetricsReport score_replay(RunRecord& rec, const stack::robot::RobotProgram& program, std::size_t dropped_records);
 

@@ -1,5 +1,6 @@
 #include "run_scenario.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "backend_factory.hpp"
 #include "frame_io.hpp"
 #include "goal_harness.hpp"
+#include "mission_timeline.hpp"
 #include "observer.hpp"
 #include "progress.hpp"
 #include "run_outputs.hpp"
@@ -41,7 +43,7 @@ void clear_previous_outputs(const std::string& dir) {
   fs::create_directories(dir);
   for (const char* name : {"metrics.json", "report.html", "trajectories.png", "slam_map.png", "slam_map.yaml", "slam_map.pgm",
                            "slam_trajectory.tum", "groundtruth.tum", "odometry.tum", "robot_estimate.tum", "camera_groundtruth.tum", "plan.json",
-                           "plan.png", "navigation.png", "events.txt", "goals.csv", "exploration.txt", "collisions.csv", "mission_map.png", "model_view_1.png", "model_view_2.png",
+                           "plan.png", "navigation.png", "events.txt", "goals.csv", "exploration.txt", "collisions.csv", "mission_map.png", "coverage_over_time.png", "pose_error_over_time.png", "residual_per_scan.png", "coverage_per_room.png", "model_view_1.png", "model_view_2.png",
                            "model_view_3.png", "error_view_1.png", "error_view_2.png", "error_view_3.png", "truth_view_1.png",
                            "truth_view_2.png", "truth_view_3.png", "scans", "reconstruction", "frames"})
     fs::remove_all(fs::path(dir) / name);
@@ -58,6 +60,27 @@ eval::MetricsReport run_replay(const Scenario& sc, const RunOptions& opt, const 
   RunRecord rec = make_record(sc, opt, wall_start, replay.span_s());
   eval::MetricsReport report = score_replay(rec, program, replay.dropped_out_of_order());
   return finish_report(sc, rec, report);
+}
+
+// The walls a mission's camera could scan: the planner's camera height and
+// tilts, the simulated camera's field of view, the range the model keeps,
+// the true body.
+ScanScoring::Scannable scannable_for(const Scenario& sc, const sim::CameraConfig& camera, const hal::OccupancyGrid& truth_grid,
+                                     const hal::RobotDescription& robot) {
+  const auto& planned = sc.mission.options.scan_plan.camera;
+  ScanScoring::Scannable s;
+  s.camera.hfov_rad = camera.hfov_deg * M_PI / 180.0;
+  s.camera.vfov_rad = camera.vfov_deg * M_PI / 180.0;
+  s.camera.range_min_m = camera.range_min_m;
+  // Within the range the model keeps: farther depth is never fused.
+  s.camera.range_max_m = std::min(camera.range_max_m, sc.reconstruction.options.model_max_range_m);
+  s.camera.height_m = planned.height_m;
+  s.camera.wall_height_m = planned.wall_height_m;
+  s.camera.tilts_rad = planned.tilts_rad;
+  s.truth_grid = truth_grid;
+  s.start_m = Eigen::Vector2d(sc.start.x_m, sc.start.y_m);
+  s.robot_radius_m = robot.body_radius_m;
+  return s;
 }
 
 }  // namespace
@@ -109,6 +132,12 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::unique_ptr<ScanScoring> scoring;
   if (sc.reconstruction.enabled)
     scoring = std::make_unique<ScanScoring>(sc.reconstruction, sim.scene(), config.camera, cfg.scans.folder, opt.out_dir, config.seed);
+  if (scoring && sc.mission.enabled) scoring->score_scannable(scannable_for(sc, config.camera, truth_grid, robot));
+  std::unique_ptr<MissionTimeline> timeline;
+  if (sc.mission.enabled)
+    timeline = std::make_unique<MissionTimeline>(reachable_free_area(sim, robot, sc.start),
+                                                 Eigen::Translation3d(sc.start.x_m, sc.start.y_m, 0.0) *
+                                                     Eigen::AngleAxisd(sc.start.yaw_rad, Eigen::Vector3d::UnitZ()));
   FrameWriter frames(opt.out_dir + "/frames", sc.capture.save_frames);
   std::size_t frames_seen = 0;
   bool kidnapped = false, done = false;
@@ -149,6 +178,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     backend.backend->advance();
     program.tick();
     observer.observe();
+    if (timeline) timeline->observe(program, sim.time());
     if (sim.frames_taken() != frames_seen) {
       frames_seen = sim.frames_taken();
       frames.write(*sim.last_rendered_frame());
@@ -169,7 +199,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   rec.task_completed = done;
   const stack::planning::ScanPlan* plan = tour_plan ? &*tour_plan : nullptr;
   if (program.mission() && program.mission()->scan_plan()) plan = &*program.mission()->scan_plan();
-  eval::MetricsReport report = score_sim(sc, rec, sim, robot, truth_grid, program, observer, goals.get(), scoring.get(), plan);
+  eval::MetricsReport report = score_sim(sc, rec, sim, robot, truth_grid, program, observer, goals.get(), scoring.get(), plan, timeline.get());
   return finish_report(sc, rec, report);
 }
 

@@ -2,13 +2,17 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "aimbot/eval/model_metrics.hpp"
+#include "aimbot/eval/plot.hpp"
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/scan_folder.hpp"
 #include "aimbot/io/tum.hpp"
 #include "model_views.hpp"
+#include "plan_scenario.hpp"
 #include "aimbot/stack/rgbd_cloud.hpp"
 #include "reconstruct_command.hpp"
 
@@ -48,6 +52,36 @@ void ScanScoring::record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T
   truth_.push_back(T_world_camera_true);
   truth_camera_.true_depth(*scene_, T_world_camera_true, true_depth_);
   visibility_.add_frame(frame, true_depth_, T_world_camera_true);
+}
+
+// Each scan's registration residual (the robot's own figure) beside its
+// final camera position error (the judge's): a residual that stays low
+// while the error grows is a registration that converged to the wrong place.
+void ScanScoring::write_residual_plot(const stack::ReconstructionResult& r, const Eigen::Isometry3d& T_world_est,
+                                      const std::string& path) const {
+  eval::LinePlot plot;
+  plot.title = "registration residual and final pose error per scan";
+  plot.x_label = "scan (in the order taken)";
+  plot.y_label = "[mm]";
+  eval::PlotSeries residual{"registration residual (RMSE of inlier pairs)", {}, {}, {40, 90, 200}};
+  eval::PlotSeries fell_back{"kept its pose estimate (registration refused)", {}, {}, {230, 120, 0}};
+  eval::PlotSeries error{"final camera position error vs truth", {}, {}, {200, 40, 40}};
+  for (std::size_t i = 0; i < r.scans.size() && i < truth_.size(); ++i) {
+    const double x = static_cast<double>(i);
+    residual.x.push_back(x);
+    residual.y.push_back(r.scans[i].fell_back ? std::nan("") : 1000.0 * r.scans[i].registration.rmse_m);
+    if (r.scans[i].fell_back) {
+      // A dot on the axis: each point followed by a gap.
+      fell_back.x.insert(fell_back.x.end(), {x, std::nan("")});
+      fell_back.y.insert(fell_back.y.end(), {0.0, std::nan("")});
+    }
+    if (i < r.T_world_camera.size()) {
+      error.x.push_back(x);
+      error.y.push_back(1000.0 * ((T_world_est * r.T_world_camera[i]).translation() - truth_[i].translation()).norm());
+    }
+  }
+  plot.series = {residual, fell_back, error};
+  eval::write_line_plot_png(plot, path);
 }
 
 void ScanScoring::finish(const Eigen::Isometry3d& T_world_est, const hal::OccupancyGrid& truth_map,
@@ -113,6 +147,7 @@ void ScanScoring::finish(const Eigen::Isometry3d& T_world_est, const hal::Occupa
   report.set("recon_fscore_1cm", m.fscore[0]);
   report.set("recon_fscore_2cm", m.fscore[1]);
   report.set("recon_fscore_5cm", m.fscore[2]);
+  score_walls(model_world, report);
   // The original robot's proposed check: the model sliced at the LiDAR's
   // height against the 2D map (the robot's own when it built one).
   const eval::SliceMetrics slice = robot_map ? eval::slice_vs_map(r.model.points, *robot_map, lidar_height_m)
@@ -126,6 +161,53 @@ void ScanScoring::finish(const Eigen::Isometry3d& T_world_est, const hal::Occupa
     for (const sim::SurfacePoint& p : surface_) views.truth_rgb.push_back(p.rgb);
     views.truth_seen = visibility_.seen();
     for (std::string& name : write_model_views(views, out_dir_)) images->push_back(std::move(name));
+    write_residual_plot(r, T_world_est, out_dir_ + "/residual_per_scan.png");
+    images->push_back("residual_per_scan.png");
+  }
+}
+
+// Completeness against every wall a camera on this robot could have seen,
+// not only those its shots saw: a wall the plan missed counts against it.
+// The samples are thinned to at most kMaxSamples (every k-th) to bound the
+// rays; what is counted is the same.
+void ScanScoring::score_walls(const std::vector<Eigen::Vector3f>& model_world, eval::MetricsReport& report) const {
+  if (!scannable_) return;
+  constexpr std::size_t kMaxSamples = 200000;
+  const std::size_t every = std::max<std::size_t>(1, (surface_.size() + kMaxSamples - 1) / kMaxSamples);
+  std::vector<eval::SurfaceSample> samples;
+  std::vector<std::size_t> index;
+  for (std::size_t i = 0; i < surface_.size(); i += every) {
+    samples.push_back({surface_[i].position_m, surface_[i].normal});
+    index.push_back(i);
+  }
+  const sim::Raycaster& rc = scene_->raycaster();
+  const std::vector<std::uint8_t> walls = eval::scannable_walls(
+      samples, scannable_->truth_grid, scannable_->start_m, scannable_->robot_radius_m, scannable_->camera,
+      [&](const Eigen::Vector3f& p, const std::vector<Eigen::Vector3f>& origins) { return any_visible(rc, p, origins); });
+  std::vector<std::uint8_t> mask(surface_.size(), 0);
+  std::size_t scannable = 0, wall = 0;
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    wall += walls[k] != 0;
+    if (walls[k] == 2) mask[index[k]] = 1, ++scannable;
+  }
+  report.set("recon_wall_points", static_cast<double>(wall));
+  report.set("recon_scannable_points", static_cast<double>(scannable));
+  if (scannable == 0) {
+    report.set("recon_wall_completeness", std::nan(""));  // nothing to judge: no pass
+    return;
+  }
+  const eval::ModelMetrics m = eval::evaluate_model(model_world, visibility_.points(), visibility_.normals(), &mask, 0.5);
+  report.set("recon_wall_completeness", m.completeness_2cm);
+  // Of that surface, what the shots saw: a low figure is the scan plan's
+  // miss, a gap between it and the completeness the fusion's.
+  std::size_t seen = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i) seen += mask[i] && visibility_.seen()[i];
+  report.set("recon_scannable_seen", static_cast<double>(seen) / static_cast<double>(scannable));
+  if (const char* dbg = std::getenv("AIMBOT_DEBUG_MISSED")) {
+    std::FILE* f = std::fopen(dbg, "w");
+    for (std::size_t i = 0; i < mask.size(); ++i)
+      if (mask[i]) std::fprintf(f, "%.3f %.3f %.3f %.3f %.3f %d\n", visibility_.points()[i].x(), visibility_.points()[i].y(), visibility_.points()[i].z(), visibility_.normals()[i].x(), visibility_.normals()[i].y(), int(visibility_.seen()[i]));
+    std::fclose(f);
   }
 }
 

@@ -6,12 +6,14 @@
 // back, fused by the same code as `aimbot reconstruct`, and scored.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "aimbot/eval/metrics_report.hpp"
+#include "aimbot/eval/plan_coverage.hpp"
 #include "aimbot/eval/surface_visibility.hpp"
 #include "aimbot/hal/types.hpp"
 #include "aimbot/sim/groundtruth.hpp"
@@ -48,6 +50,17 @@ class ScanScoring {
   void record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_world_camera_true);
   std::size_t scans() const { return truth_.size(); }
 
+  // Also score the model against all the scannable wall surface of the
+  // world (eval::scannable_walls from the true start, with the planner's
+  // camera height and tilts): recon_wall_completeness.
+  struct Scannable {
+    eval::CoverageCamera camera;
+    hal::OccupancyGrid truth_grid;
+    Eigen::Vector2d start_m = Eigen::Vector2d::Zero();
+    double robot_radius_m = 0.3;
+  };
+  void score_scannable(Scannable s) { scannable_ = std::move(s); }
+
   // Fuses the robot's scans and adds recon_* metrics to `report`.
   // T_world_est maps the robot's map frame into the world (evaluation only).
   // `robot_map` (the SLAM map, robot frame) is used for the slice check when
@@ -65,6 +78,9 @@ class ScanScoring {
   std::vector<sim::SurfacePoint> surface_;  // before visibility_, which is made from it
   eval::SurfaceVisibility visibility_;
   std::vector<Eigen::Isometry3d> truth_;
+  std::optional<Scannable> scannable_;
+  void write_residual_plot(const stack::ReconstructionResult& r, const Eigen::Isometry3d& T_world_est, const std::string& path) const;
+  void score_walls(const std::vector<Eigen::Vector3f>& model_world, eval::MetricsReport& report) const;
 };
 
 }  // namespace aimbot::tools

@@ -87,6 +87,9 @@ void read_tasks(const CheckedYaml& y, Scenario& s) {
   if (y.has("mission")) {
     s.mission.enabled = true;
     s.mission.options.scan_plan = stack::planning::default_plan_config(hal::load_robot_description(s.robot_path));
+    // Shots planned for the depth the model fuses (farther is dropped), so a
+    // wall is not counted as covered by a shot whose depth of it is never used.
+    s.mission.options.scan_plan.camera.max_depth_m = stack::ReconstructionOptions{}.model_max_range_m;
     stack::robot::read_mission_options(y.child("mission"), s.mission.options);
     if (s.robot.localization.mode != stack::robot::LocalizationMode::kSlam)
       throw input_error(s.path, "mission", "a mission explores an unknown building: it needs stack.localization.mode: slam");

@@ -80,14 +80,15 @@ std::vector<Job> make_jobs(const SweepOptions& o) {
       std::ofstream(sdf) << g.sdf;
       world_args = {"--world", sdf, "--start", std::to_string(g.start_x_m), std::to_string(g.start_y_m),
                     std::to_string(g.start_yaw_rad * 180.0 / M_PI)};
-      prefix = "world " + std::to_string(w) + " ";
+      prefix = "world " + std::to_string(w);
     }
     const std::vector<std::optional<std::uint64_t>> seeds = o.seeds.empty()
         ? std::vector<std::optional<std::uint64_t>>{std::nullopt}
         : std::vector<std::optional<std::uint64_t>>(o.seeds.begin(), o.seeds.end());
     for (const auto& s : seeds) {
       Job j;
-      j.run.label = prefix + (s ? "seed " + std::to_string(*s) : "scenario seed");
+      const std::string seed = s ? "seed " + std::to_string(*s) : "";
+      j.run.label = prefix.empty() ? (s ? seed : "scenario seed") : prefix + (s ? " " + seed : "");
       std::string name = j.run.label;
       std::replace(name.begin(), name.end(), ' ', '_');
       j.run.dir = o.out_dir + "/" + name;

@@ -1,6 +1,7 @@
 // Occupancy map accuracy against a ground-truth grid.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,5 +36,18 @@ std::vector<std::uint8_t> observable_cells(const hal::OccupancyGrid& truth, cons
 // the estimate knows (free <= 25 or occupied >= 65), looked up at
 // T_truth_est^-1 * (cell centre). NaN for an empty area.
 double explored_fraction(const hal::OccupancyGrid& area, const hal::OccupancyGrid& estimate, const Eigen::Isometry3d& T_truth_est);
+
+// The built map over the true one, a colour per estimate cell (row-major
+// like estimate.cells) for render_map_png: both walls black; a wall the
+// truth lacks red; a true wall the estimate calls free blue; free in the
+// estimate white; true free space the estimate does not know light blue;
+// the rest (unknown in the estimate: outside, inside solid furniture) grey.
+// Walls agree within one cell.
+struct MapComparisonColours {
+  static constexpr std::array<std::uint8_t, 3> kWall{0, 0, 0}, kFalseWall{220, 30, 30}, kMissedWall{30, 80, 230},
+      kFree{255, 255, 255}, kUnexplored{170, 205, 240}, kUnknown{205, 205, 205};
+};
+std::vector<std::array<std::uint8_t, 3>> map_comparison_rgb(const hal::OccupancyGrid& truth, const hal::OccupancyGrid& estimate,
+                                                            const Eigen::Isometry3d& T_truth_est);
 
 }  // namespace aimbot::eval

@@ -13,6 +13,7 @@
 // judge needs no planner and no simulator here.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -40,6 +41,12 @@ struct PlanCoverage {
   int wall_points = 0, scannable_points = 0, covered_points = 0;
   double coverage = 0.0, coverage_all = 0.0;
 };
+
+// Per sample: 0 not wall surface, 1 wall surface no viewpoint sees,
+// 2 scannable wall surface (the definitions above).
+std::vector<std::uint8_t> scannable_walls(const std::vector<SurfaceSample>& samples, const hal::OccupancyGrid& truth_grid,
+                                          const Eigen::Vector2d& start_m, double robot_radius_m, const CoverageCamera& camera,
+                                          const AnyVisible& any_visible);
 
 PlanCoverage plan_coverage(const std::vector<SurfaceSample>& samples, const hal::OccupancyGrid& truth_grid,
                            const Eigen::Vector2d& start_m, double robot_radius_m, const CoverageCamera& camera,

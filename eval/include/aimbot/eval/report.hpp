@@ -27,8 +27,12 @@ struct TrajectoryLayer {
 // that is readable) and x/y axis arrows are added. An empty grid (width or
 // height 0) is replaced by a white canvas around the trajectories.
 // Writes a PNG via temporary file + rename; throws InputError if it cannot.
+// `cell_rgb` (row-major like grid.cells), when given, colours the cells
+// instead of the grey shades (map comparisons); a layer without poses is a
+// legend entry only (what a colour means).
 void render_map_png(const hal::OccupancyGrid& grid, const std::vector<TrajectoryLayer>& layers,
-                    const std::string& png_path, int max_side_px = 1200);
+                    const std::string& png_path, int max_side_px = 1200,
+                    const std::vector<std::array<std::uint8_t, 3>>* cell_rgb = nullptr);
 
 // Writes a self-contained HTML page (inline CSS, images embedded as data
 // URIs; one line of script appends "| images decoded: N/M" to the title once
