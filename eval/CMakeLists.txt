@@ -16,6 +16,7 @@ add_library(aimbot_eval
   src/surface_visibility.cpp
   src/navigation_metrics.cpp
   src/plan_coverage.cpp
+  src/rooms.cpp
   src/render_osmesa.cpp
 )
 target_include_directories(aimbot_eval PUBLIC include)

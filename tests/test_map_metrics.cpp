@@ -2,6 +2,8 @@
 // of the built-over-true map in the mission report.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "aimbot/eval/map_metrics.hpp"
 
 namespace aimbot::eval {
@@ -58,6 +60,46 @@ TEST(MapMetrics, ComparisonUsesTheEstimatesFrame) {
   T_truth_est.translation().x() = 0.5;
   for (const auto& c : map_comparison_rgb(t, e, T_truth_est)) EXPECT_NE(c, C::kFalseWall);
   EXPECT_DOUBLE_EQ(map_iou(t, e, T_truth_est), 1.0);
+}
+
+}  // namespace
+}  // namespace aimbot::eval
+
+#include "aimbot/eval/rooms.hpp"
+
+namespace aimbot::eval {
+namespace {
+
+// Two 3 x 3 m rooms side by side, a 0.1 m wall between them with a door
+// `door_m` wide in its middle; free cells 0, walls 100 (5 cm cells).
+hal::OccupancyGrid two_rooms(double door_m) {
+  hal::OccupancyGrid g;
+  g.width = 124;
+  g.height = 62;
+  g.cells.assign(static_cast<std::size_t>(g.width) * g.height, 0);
+  for (int c = 0; c < g.width; ++c) g.at(c, 0) = g.at(c, g.height - 1) = 100;
+  for (int r = 0; r < g.height; ++r) g.at(0, r) = g.at(g.width - 1, r) = g.at(61, r) = g.at(62, r) = 100;
+  const int half = static_cast<int>(std::lround(door_m / 0.05 / 2));
+  for (int r = 31 - half; r < 31 + half; ++r) g.at(61, r) = g.at(62, r) = 0;
+  return g;
+}
+
+TEST(Rooms, ADoorSeparatesTwoRoomsAndEveryFreeCellHasOne) {
+  const RoomLabels rooms = segment_rooms(two_rooms(0.9));
+  ASSERT_EQ(rooms.rooms(), 2);
+  EXPECT_NEAR(rooms.centre_m[0].x(), 1.55, 0.15);
+  EXPECT_NEAR(rooms.centre_m[1].x(), 4.65, 0.15);
+  EXPECT_EQ(rooms.at({1.0, 1.5}), 0);
+  EXPECT_EQ(rooms.at({5.0, 1.5}), 1);
+  EXPECT_EQ(rooms.at({0.06, 0.06}), 0) << "a corner cell joins its room";
+  EXPECT_EQ(rooms.at({-1.0, 1.0}), -1);
+  const hal::OccupancyGrid g = two_rooms(0.9);
+  for (std::size_t i = 0; i < g.cells.size(); ++i) EXPECT_EQ(g.cells[i] == 0, rooms.label[i] >= 0) << i;
+}
+
+TEST(Rooms, AnOpeningWiderThanTwiceTheErosionJoinsThem) {
+  EXPECT_EQ(segment_rooms(two_rooms(2.0)).rooms(), 1);
+  EXPECT_EQ(segment_rooms(two_rooms(0.9), 0.5, 20.0).rooms(), 0) << "rooms smaller than min_room_m2 are none";
 }
 
 }  // namespace

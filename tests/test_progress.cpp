@@ -31,15 +31,16 @@ TEST(Progress, LineNamesPhaseCountsAndBothClocks) {
   EXPECT_EQ(ProgressDisplay::format(s), "[explore] 4 frontier goals  sim 0:05  wall 0:01");
 }
 
-TEST(Progress, PlainStyleWritesOnChangeAndEveryMinuteOfSimTime) {
+TEST(Progress, PlainStyleWritesOnPhaseChangeAndEveryPeriodOfSimTime) {
   std::FILE* f = std::tmpfile();
-  ProgressDisplay d(f, ProgressDisplay::Style::kPlain, 60.0);
-  for (int i = 0; i <= 1000; ++i) d.update({"explore", i < 500 ? 1 : 2, 0, "goals", i * 0.1, i * 0.01});
+  ProgressDisplay d(f, ProgressDisplay::Style::kPlain, 30.0);
+  // 100 s of exploring with a new goal every second, then 20 s of touring.
+  for (int i = 0; i <= 1200; ++i) d.update({i < 1000 ? "explore" : "tour", i / 10, 0, "goals", i * 0.1, i * 0.01});
   d.finish();
   const std::string out = read_all(f);
-  // t=0 (new phase), t=50 (goal count changed), t=60 and t=100 would need
-  // 60 s since the last line: only t=50+60=110 > 100, so none more.
-  EXPECT_EQ(count(out, "\n"), 2) << out;
+  // explore at t=0, 30, 60, 90 (not at every goal); tour at t=100.
+  EXPECT_EQ(count(out, "\n"), 5) << out;
+  EXPECT_EQ(count(out, "[tour]"), 1) << out;
   EXPECT_EQ(count(out, "\r"), 0);
   std::fclose(f);
 }

@@ -19,6 +19,7 @@ add_library(aimbot_tools
   src/run_outputs.cpp
   src/mission_outputs.cpp
   src/mission_timeline.cpp
+  src/exploration_yardstick.cpp
   src/model_views.cpp
   src/plan_command.cpp
   src/plan_scenario.cpp

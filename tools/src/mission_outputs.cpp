@@ -9,6 +9,7 @@
 #include "aimbot/eval/trajectory_metrics.hpp"
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/sim/groundtruth.hpp"
+#include "exploration_yardstick.hpp"
 
 namespace aimbot::tools {
 namespace {
@@ -26,10 +27,12 @@ std::string note_lines(const char* title, const std::vector<stack::exploration::
 
 }  // namespace
 
-void score_mission(const stack::robot::Mission& mission, const Observer& obs, const MissionTimeline& timeline, const sim::Simulator& sim, const hal::RobotDescription& robot,
-                   const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map, const hal::OccupancyGrid& truth_grid,
-                   const hal::Pose2& start, double lidar_range_m, const std::string& out_dir, eval::MetricsReport& r,
+void score_mission(const stack::robot::Mission& mission, const Observer& obs, const MissionTimeline& timeline, const sim::Simulator& sim,
+                   const hal::RobotDescription& robot, const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map,
+                   const hal::OccupancyGrid& truth_grid, const Scenario& sc, const std::string& out_dir, eval::MetricsReport& r,
                    std::vector<std::string>& images) {
+  const hal::Pose2& start = sc.start;
+  const double lidar_range_m = sc.sim.lidar.range_max_m;
   using stack::exploration::ExplorationStatus;
   const stack::exploration::Explorer& ex = mission.explorer();
   const hal::OccupancyGrid& area = timeline.reachable_area();
@@ -54,6 +57,16 @@ void score_mission(const stack::robot::Mission& mission, const Observer& obs, co
                                                                    M_PI / 360.0);
   r.set("map_iou", eval::map_iou(truth_grid, slam_map, T_world_map, 1, &seeable));
   r.set("exploration_path_m", obs.exploration_path_m());
+  // The same explorer with perfect mapping and motion (the yardstick).
+  YardstickSensor lidar;
+  lidar.fov_rad = sc.sim.lidar.fov_deg * M_PI / 180.0;
+  lidar.range_m = lidar_range_m;
+  lidar.step_rad = sc.sim.lidar.resolution_deg * M_PI / 180.0;
+  const YardstickResult oracle = oracle_exploration(truth_grid, body, start, robot.body_radius_m, sc.mission.options.exploration,
+                                                    sc.robot.costmap, lidar);
+  r.set("exploration_path_oracle_m", oracle.path_m);
+  r.set("exploration_path_ratio", oracle.path_m > 0.0 ? obs.exploration_path_m() / oracle.path_m : std::nan(""));
+  r.set("exploration_oracle_complete", oracle.status == stack::exploration::ExplorationStatus::kComplete ? 1.0 : 0.0);
   const double ended = mission.explore_ended_s() >= 0.0 ? mission.explore_ended_s() : sim.time();
   r.set("exploration_time_s", ended - std::max(0.0, mission.explore_started_s()));
   r.set("exploration_complete", ex.status() == ExplorationStatus::kComplete ? 1.0 : 0.0);
@@ -98,6 +111,9 @@ void score_mission(const stack::robot::Mission& mission, const Observer& obs, co
   text += std::string("exploration: ") + stack::exploration::to_string(ex.status()) + (ex.stop_reason().empty() ? "" : ": " + ex.stop_reason()) + "\n";
   text += note_lines("blacklisted", ex.blacklist(), T_world_map);
   text += note_lines("left unexplored", ex.left_unexplored(), T_world_map);
+  char yard[160];
+  std::snprintf(yard, sizeof yard, "yardstick (the same explorer, perfect mapping and motion): %.1f m, %d goals, ", oracle.path_m, oracle.goals);
+  text += yard + std::string(stack::exploration::to_string(oracle.status)) + (oracle.stop_reason.empty() ? "" : ": " + oracle.stop_reason) + "\n";
   io::write_file_atomic(out_dir + "/exploration.txt", text);
 }
 

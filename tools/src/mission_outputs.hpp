@@ -18,15 +18,17 @@
 #include "aimbot/stack/robot/mission.hpp"
 #include "mission_timeline.hpp"
 #include "observer.hpp"
+#include "scenario.hpp"
 
 namespace aimbot::tools {
 
 // `slam_map` in the robot's map frame, which is T_world_map in the world;
-// `truth_grid` the world's LiDAR-height grid; `start` the true start;
-// lidar_range_m what the map is judged seeable with.
+// `truth_grid` the world's LiDAR-height grid; the scenario gives the true
+// start, the LiDAR the map is judged seeable with, and the explorer's and
+// costmap's options for the yardstick (exploration_yardstick.hpp).
 void score_mission(const stack::robot::Mission& mission, const Observer& obs, const MissionTimeline& timeline, const sim::Simulator& sim,
                    const hal::RobotDescription& robot, const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map,
-                   const hal::OccupancyGrid& truth_grid, const hal::Pose2& start, double lidar_range_m, const std::string& out_dir, eval::MetricsReport& r,
+                   const hal::OccupancyGrid& truth_grid, const Scenario& sc, const std::string& out_dir, eval::MetricsReport& r,
                    std::vector<std::string>& images);
 
 }  // namespace aimbot::tools

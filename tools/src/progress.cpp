@@ -66,14 +66,15 @@ std::string ProgressDisplay::format(const ProgressState& s) {
 
 void ProgressDisplay::update(const ProgressState& s) {
   if (style_ == Style::kQuiet) return;
-  const bool changed = s.phase != last_phase_ || s.done != last_done_;
   if (style_ == Style::kTerminal) {
+    const bool changed = s.phase != last_phase_ || s.done != last_done_;
     if (!changed && s.wall_s - last_shown_wall_s_ < 0.25) return;
     // \r and "erase to end of line": the line shrinks as well as grows.
     std::fprintf(out_, "\r%s\033[K", format(s).c_str());
     line_open_ = true;
   } else {
-    if (!changed && s.sim_s - last_shown_sim_s_ < plain_every_sim_s_) return;
+    // A log gets a line per phase and then one per period, not one per goal.
+    if (s.phase == last_phase_ && s.sim_s - last_shown_sim_s_ < plain_every_sim_s_) return;
     std::fprintf(out_, "%s\n", format(s).c_str());
   }
   std::fflush(out_);

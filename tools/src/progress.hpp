@@ -2,8 +2,8 @@
 // standard output stays clean for scripts:
 //   on a terminal, one line rewritten in place (phase, goals done / total,
 //   simulated and wall time), at most four times a wall second;
-//   otherwise (CI, a pipe, a file) a plain line when the phase or the goal
-//   count changes, and at least every `plain_every_sim_s` simulated seconds.
+//   otherwise (CI, a pipe, a file) a plain line when the phase changes and
+//   then every `plain_every_sim_s` simulated seconds.
 // Quiet shows nothing. The display never reads the clock it reports: the
 // caller passes both times in.
 #pragma once
@@ -35,7 +35,7 @@ class ProgressDisplay {
   enum class Style { kQuiet, kTerminal, kPlain };
   // kTerminal when `out` is a terminal, else kPlain; kQuiet when `quiet`.
   static Style detect(std::FILE* out, bool quiet);
-  ProgressDisplay(std::FILE* out, Style style, double plain_every_sim_s = 60.0);
+  ProgressDisplay(std::FILE* out, Style style, double plain_every_sim_s = 30.0);
   void update(const ProgressState& s);
   // Ends the in-place line (a terminal) so what follows starts on its own.
   void finish();

@@ -160,8 +160,7 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
     scoring->finish(T_world_map, truth_grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), r, &rec.images);
   if (const stack::robot::Mission* mission = program.mission(); mission && robot_map) {
     AIMBOT_CHECK(timeline != nullptr, "a mission run keeps its timeline");
-    score_mission(*mission, obs, *timeline, sim, robot, *robot_map, T_world_map, truth_grid, sc.start, sc.sim.lidar.range_max_m, rec.out_dir, r,
-                  rec.images);
+    score_mission(*mission, obs, *timeline, sim, robot, *robot_map, T_world_map, truth_grid, sc, rec.out_dir, r, rec.images);
     // The mission's figures under the names its issue gives them.
     // Completeness of all the scannable wall surface, not only of what the
     // shots saw.

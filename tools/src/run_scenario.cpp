@@ -66,7 +66,7 @@ eval::MetricsReport run_replay(const Scenario& sc, const RunOptions& opt, const 
 // tilts, the simulated camera's field of view, the range the model keeps,
 // the true body.
 ScanScoring::Scannable scannable_for(const Scenario& sc, const sim::CameraConfig& camera, const hal::OccupancyGrid& truth_grid,
-                                     const hal::RobotDescription& robot) {
+                                     const hal::RobotDescription& robot, const hal::OccupancyGrid& reachable_area) {
   const auto& planned = sc.mission.options.scan_plan.camera;
   ScanScoring::Scannable s;
   s.camera.hfov_rad = camera.hfov_deg * M_PI / 180.0;
@@ -80,6 +80,7 @@ ScanScoring::Scannable scannable_for(const Scenario& sc, const sim::CameraConfig
   s.truth_grid = truth_grid;
   s.start_m = Eigen::Vector2d(sc.start.x_m, sc.start.y_m);
   s.robot_radius_m = robot.body_radius_m;
+  s.reachable_area = reachable_area;
   return s;
 }
 
@@ -132,12 +133,12 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::unique_ptr<ScanScoring> scoring;
   if (sc.reconstruction.enabled)
     scoring = std::make_unique<ScanScoring>(sc.reconstruction, sim.scene(), config.camera, cfg.scans.folder, opt.out_dir, config.seed);
-  if (scoring && sc.mission.enabled) scoring->score_scannable(scannable_for(sc, config.camera, truth_grid, robot));
   std::unique_ptr<MissionTimeline> timeline;
   if (sc.mission.enabled)
     timeline = std::make_unique<MissionTimeline>(reachable_free_area(sim, robot, sc.start),
                                                  Eigen::Translation3d(sc.start.x_m, sc.start.y_m, 0.0) *
                                                      Eigen::AngleAxisd(sc.start.yaw_rad, Eigen::Vector3d::UnitZ()));
+  if (scoring && sc.mission.enabled) scoring->score_scannable(scannable_for(sc, config.camera, truth_grid, robot, timeline->reachable_area()));
   FrameWriter frames(opt.out_dir + "/frames", sc.capture.save_frames);
   std::size_t frames_seen = 0;
   bool kidnapped = false, done = false;

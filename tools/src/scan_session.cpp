@@ -2,12 +2,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 
 #include "aimbot/eval/model_metrics.hpp"
 #include "aimbot/eval/plot.hpp"
+#include "aimbot/eval/rooms.hpp"
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/scan_folder.hpp"
 #include "aimbot/io/tum.hpp"
@@ -147,7 +146,7 @@ void ScanScoring::finish(const Eigen::Isometry3d& T_world_est, const hal::Occupa
   report.set("recon_fscore_1cm", m.fscore[0]);
   report.set("recon_fscore_2cm", m.fscore[1]);
   report.set("recon_fscore_5cm", m.fscore[2]);
-  score_walls(model_world, report);
+  score_walls(model_world, report, images);
   // The original robot's proposed check: the model sliced at the LiDAR's
   // height against the 2D map (the robot's own when it built one).
   const eval::SliceMetrics slice = robot_map ? eval::slice_vs_map(r.model.points, *robot_map, lidar_height_m)
@@ -170,7 +169,8 @@ void ScanScoring::finish(const Eigen::Isometry3d& T_world_est, const hal::Occupa
 // not only those its shots saw: a wall the plan missed counts against it.
 // The samples are thinned to at most kMaxSamples (every k-th) to bound the
 // rays; what is counted is the same.
-void ScanScoring::score_walls(const std::vector<Eigen::Vector3f>& model_world, eval::MetricsReport& report) const {
+void ScanScoring::score_walls(const std::vector<Eigen::Vector3f>& model_world, eval::MetricsReport& report,
+                              std::vector<std::string>* images) const {
   if (!scannable_) return;
   constexpr std::size_t kMaxSamples = 200000;
   const std::size_t every = std::max<std::size_t>(1, (surface_.size() + kMaxSamples - 1) / kMaxSamples);
@@ -203,12 +203,48 @@ void ScanScoring::score_walls(const std::vector<Eigen::Vector3f>& model_world, e
   std::size_t seen = 0;
   for (std::size_t i = 0; i < mask.size(); ++i) seen += mask[i] && visibility_.seen()[i];
   report.set("recon_scannable_seen", static_cast<double>(seen) / static_cast<double>(scannable));
-  if (const char* dbg = std::getenv("AIMBOT_DEBUG_MISSED")) {
-    std::FILE* f = std::fopen(dbg, "w");
-    for (std::size_t i = 0; i < mask.size(); ++i)
-      if (mask[i]) std::fprintf(f, "%.3f %.3f %.3f %.3f %.3f %d\n", visibility_.points()[i].x(), visibility_.points()[i].y(), visibility_.points()[i].z(), visibility_.normals()[i].x(), visibility_.normals()[i].y(), int(visibility_.seen()[i]));
-    std::fclose(f);
+  score_rooms(model_world, mask, report, images);
+}
+
+// The scannable wall surface by room: each sample belongs to the room of
+// the free space 25 cm (else 50 cm) in front of it.
+void ScanScoring::score_rooms(const std::vector<Eigen::Vector3f>& model_world, const std::vector<std::uint8_t>& scannable,
+                              eval::MetricsReport& report, std::vector<std::string>* images) const {
+  const eval::RoomLabels rooms = eval::segment_rooms(scannable_->reachable_area);
+  report.set("rooms", rooms.rooms());
+  if (rooms.rooms() == 0) return;
+  std::vector<std::vector<std::uint8_t>> masks(static_cast<std::size_t>(rooms.rooms()), std::vector<std::uint8_t>(scannable.size(), 0));
+  std::vector<std::size_t> counted(masks.size(), 0);
+  for (std::size_t i = 0; i < scannable.size(); ++i) {
+    if (!scannable[i]) continue;
+    const Eigen::Vector2d p = visibility_.points()[i].head<2>().cast<double>();
+    const Eigen::Vector2d n = visibility_.normals()[i].head<2>().cast<double>().normalized();
+    int room = rooms.at(p + 0.25 * n);
+    if (room < 0) room = rooms.at(p + 0.5 * n);
+    if (room < 0) continue;
+    masks[static_cast<std::size_t>(room)][i] = 1;
+    ++counted[static_cast<std::size_t>(room)];
   }
+  eval::BarChart chart;
+  chart.title = "scan completeness per room (of its scannable wall surface, 2 cm)";
+  chart.y_label = "completeness";
+  chart.y_limit = 0.95;
+  chart.y_limit_label = "goal 95 %";
+  chart.below_limit_is_bad = true;
+  double worst = 1.0;
+  char name[64];
+  for (std::size_t k = 0; k < masks.size(); ++k) {
+    std::snprintf(name, sizeof name, "(%.1f, %.1f)", rooms.centre_m[k].x(), rooms.centre_m[k].y());
+    chart.labels.push_back(name);
+    const double c = counted[k] == 0 ? std::nan("")
+                                     : eval::evaluate_model(model_world, visibility_.points(), visibility_.normals(), &masks[k], 0.5).completeness_2cm;
+    chart.values.push_back(c);
+    if (std::isfinite(c)) worst = std::min(worst, c);
+  }
+  report.set("recon_room_completeness_min", worst);
+  if (!images) return;
+  eval::write_bar_chart_png(chart, out_dir_ + "/coverage_per_room.png");
+  images->push_back("coverage_per_room.png");
 }
 
 }  // namespace aimbot::tools

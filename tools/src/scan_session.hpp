@@ -52,12 +52,15 @@ class ScanScoring {
 
   // Also score the model against all the scannable wall surface of the
   // world (eval::scannable_walls from the true start, with the planner's
-  // camera height and tilts): recon_wall_completeness.
+  // camera height and tilts): recon_wall_completeness, and per room
+  // (eval::segment_rooms of the reachable area) coverage_per_room.png and
+  // recon_room_completeness_min.
   struct Scannable {
     eval::CoverageCamera camera;
     hal::OccupancyGrid truth_grid;
     Eigen::Vector2d start_m = Eigen::Vector2d::Zero();
     double robot_radius_m = 0.3;
+    hal::OccupancyGrid reachable_area;  // cells 0: free, reachable (for the rooms)
   };
   void score_scannable(Scannable s) { scannable_ = std::move(s); }
 
@@ -80,7 +83,9 @@ class ScanScoring {
   std::vector<Eigen::Isometry3d> truth_;
   std::optional<Scannable> scannable_;
   void write_residual_plot(const stack::ReconstructionResult& r, const Eigen::Isometry3d& T_world_est, const std::string& path) const;
-  void score_walls(const std::vector<Eigen::Vector3f>& model_world, eval::MetricsReport& report) const;
+  void score_walls(const std::vector<Eigen::Vector3f>& model_world, eval::MetricsReport& report, std::vector<std::string>* images) const;
+  void score_rooms(const std::vector<Eigen::Vector3f>& model_world, const std::vector<std::uint8_t>& scannable, eval::MetricsReport& report,
+                   std::vector<std::string>* images) const;
 };
 
 }  // namespace aimbot::tools
