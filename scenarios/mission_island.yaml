@@ -28,5 +28,8 @@ criteria:
   - {metric: map_iou, op: ">=", threshold: 0.95}
   - {metric: ate_rmse_m, op: "<=", threshold: 0.03}
   - {metric: collisions, op: "==", threshold: 0}
-  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.015}
-  - {metric: recon_completeness, op: ">=", threshold: 0.90}
+  # The path against the same explorer with perfect mapping and motion.
+  - {metric: exploration_path_ratio, op: "<=", threshold: 1.3}
+  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.01}
+  # Of all the scannable wall surface.
+  - {metric: recon_completeness, op: ">=", threshold: 0.95}
