@@ -7,6 +7,7 @@
 #include "aimbot/eval/model_metrics.hpp"
 #include "aimbot/eval/plot.hpp"
 #include "aimbot/eval/rooms.hpp"
+#include "aimbot/eval/trajectory_metrics.hpp"
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/scan_folder.hpp"
 #include "aimbot/io/tum.hpp"
@@ -147,6 +148,7 @@ void ScanScoring::finish(const Eigen::Isometry3d& T_world_est, const hal::Occupa
   report.set("recon_fscore_2cm", m.fscore[1]);
   report.set("recon_fscore_5cm", m.fscore[2]);
   score_walls(model_world, report, images);
+  score_aligned(r.model.points, estimate, report);
   // The original robot's proposed check: the model sliced at the LiDAR's
   // height against the 2D map (the robot's own when it built one).
   const eval::SliceMetrics slice = robot_map ? eval::slice_vs_map(r.model.points, *robot_map, lidar_height_m)
@@ -245,6 +247,27 @@ void ScanScoring::score_rooms(const std::vector<Eigen::Vector3f>& model_world, c
   if (!images) return;
   eval::write_bar_chart_png(chart, out_dir_ + "/coverage_per_room.png");
   images->push_back("coverage_per_room.png");
+}
+
+// The model placed by the rigid SE(2) fit of the robot's own scan poses to
+// the true ones (as the ATE aligns a trajectory), not by the start pose: the
+// error left is the model's own, not a map frame turned against the world.
+// Reported beside the start-pose figures, never instead of them.
+void ScanScoring::score_aligned(const std::vector<Eigen::Vector3f>& model_map, const std::vector<Eigen::Isometry3d>& estimate,
+                                eval::MetricsReport& report) const {
+  eval::MatchedTrajectories m;
+  for (std::size_t i = 0; i < estimate.size() && i < truth_.size(); ++i) {
+    m.reference.push_back({static_cast<double>(i), truth_[i]});
+    m.estimate.push_back({static_cast<double>(i), estimate[i]});
+  }
+  if (m.size() < 3) return;
+  const Eigen::Isometry3f A = eval::align_se2(m).cast<float>();
+  std::vector<Eigen::Vector3f> model_world;
+  model_world.reserve(model_map.size());
+  for (const auto& p : model_map) model_world.push_back(A * p);
+  const eval::ModelMetrics mm = eval::evaluate_model(model_world, visibility_.points(), visibility_.normals(), &visibility_.seen(), 0.5);
+  report.set("recon_accuracy_rms_aligned_m", mm.accuracy_rms_m);
+  report.set("recon_completeness_2cm_aligned", mm.completeness_2cm);
 }
 
 }  // namespace aimbot::tools

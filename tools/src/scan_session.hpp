@@ -82,6 +82,8 @@ class ScanScoring {
   eval::SurfaceVisibility visibility_;
   std::vector<Eigen::Isometry3d> truth_;
   std::optional<Scannable> scannable_;
+  void score_aligned(const std::vector<Eigen::Vector3f>& model_map, const std::vector<Eigen::Isometry3d>& estimate,
+                     eval::MetricsReport& report) const;
   void write_residual_plot(const stack::ReconstructionResult& r, const Eigen::Isometry3d& T_world_est, const std::string& path) const;
   void score_walls(const std::vector<Eigen::Vector3f>& model_world, eval::MetricsReport& report, std::vector<std::string>* images) const;
   void score_rooms(const std::vector<Eigen::Vector3f>& model_world, const std::vector<std::uint8_t>& scannable, eval::MetricsReport& report,
