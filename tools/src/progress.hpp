@@ -36,6 +36,8 @@ class ProgressDisplay {
   // kTerminal when `out` is a terminal, else kPlain; kQuiet when `quiet`.
   static Style detect(std::FILE* out, bool quiet);
   ProgressDisplay(std::FILE* out, Style style, double plain_every_sim_s = 30.0);
+  // False when quiet: the caller need not describe the progress at all.
+  bool shown() const { return style_ != Style::kQuiet; }
   void update(const ProgressState& s);
   // Ends the in-place line (a terminal) so what follows starts on its own.
   void finish();

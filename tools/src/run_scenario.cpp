@@ -146,7 +146,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   double progress_sim_s = -1.0;
 
   while (sim.time() < sc.duration_s) {
-    if (sim.time() - progress_sim_s >= 0.1) {
+    if (progress.shown() && sim.time() - progress_sim_s >= 0.1) {
       progress_sim_s = sim.time();
       ProgressState ps = describe_progress(program, goals.get());
       ps.sim_s = sim.time();
