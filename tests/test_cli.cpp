@@ -28,6 +28,9 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
   expect_one_line_error(run("sense " + dir + "/bad.sdf --pose 1 1 0 --out " + dir + "/s", dir), {"bad.sdf"});
   expect_one_line_error(run("sense " + dir + "/room.sdf --pose 1 x 0 --out " + dir + "/s", dir), {"--pose", "not a number"});
   expect_one_line_error(run("run", dir), {"run takes one"});
+  aimbot::test::write_file(dir + "/ok.yaml", "world: room.sdf\nstart: {x_m: 1, y_m: 1}\n");
+  expect_one_line_error(run("run " + dir + "/ok.yaml --world " + dir + "/room.sdf --out " + dir + "/o", dir), {"--world needs --start"});
+  expect_one_line_error(run("run " + dir + "/ok.yaml --start 1 1 0 --out " + dir + "/o", dir), {"--start goes with --world"});
   expect_one_line_error(run("fly", dir), {"unknown command"});
 
 }
