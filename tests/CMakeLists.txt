@@ -37,8 +37,8 @@ aimbot_test(test_sim
 )
 target_link_libraries(test_sim PRIVATE aimbot_sim aimbot_io aimbot_stack_odometry)
 
-aimbot_test(test_tools test_scenarios.cpp test_cli.cpp test_progress.cpp test_sweep.cpp test_yardstick.cpp)
-target_link_libraries(test_tools PRIVATE aimbot_tools)
+aimbot_test(test_tools test_scenarios.cpp test_cli.cpp test_progress.cpp test_sweep.cpp test_yardstick.cpp test_resume.cpp)
+target_link_libraries(test_tools PRIVATE aimbot_tools nlohmann_json::nlohmann_json)
 target_compile_definitions(test_tools PRIVATE AIMBOT_EXE="$<TARGET_FILE:aimbot>")
 add_dependencies(test_tools aimbot)
 
@@ -133,5 +133,5 @@ aimbot_test(test_exploration test_exploration.cpp)
 target_link_libraries(test_exploration PRIVATE aimbot_stack_exploration)
 
 # The robot program (issue 11) on the sim backend and on the replay backend.
-aimbot_test(test_robot_program test_robot_program.cpp)
+aimbot_test(test_robot_program test_robot_program.cpp test_checkpoint.cpp)
 target_link_libraries(test_robot_program PRIVATE aimbot_stack_robot aimbot_hal_replay aimbot_sim aimbot_eval aimbot_tools)

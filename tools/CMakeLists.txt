@@ -19,6 +19,8 @@ add_library(aimbot_tools
   src/run_outputs.cpp
   src/mission_outputs.cpp
   src/mission_timeline.cpp
+  src/run_checkpoint.cpp
+  src/mission_resume.cpp
   src/exploration_yardstick.cpp
   src/model_views.cpp
   src/plan_command.cpp

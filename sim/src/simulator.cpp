@@ -188,6 +188,30 @@ void Simulator::walk_obstacles() {
   }
 }
 
+void Simulator::resume(const SimResume& state) {
+  step_index_ = state.step_index;
+  distance_m_ = state.distance_m;
+  base_.restore_counts(state.collisions, state.overhang_collisions, state.contact_time_s);
+  scans_taken_ = state.scans_taken;
+  frames_taken_ = state.frames_taken;
+  pan_rad_ = pan_target_ = state.pan_rad;
+  tilt_rad_ = tilt_target_ = state.tilt_rad;
+}
+
+SimResume Simulator::resume_state() const {
+  SimResume s;
+  s.step_index = step_index_;
+  s.distance_m = distance_m_;
+  s.collisions = base_.collision_count();
+  s.overhang_collisions = base_.overhang_collision_count();
+  s.contact_time_s = base_.contact_time_s();
+  s.scans_taken = scans_taken_;
+  s.frames_taken = frames_taken_;
+  s.pan_rad = pan_rad_;
+  s.tilt_rad = tilt_rad_;
+  return s;
+}
+
 void Simulator::run_until(double t_s) {
   while (time() + 0.5 * dt_s_ < t_s) step();
 }

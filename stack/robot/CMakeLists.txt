@@ -4,8 +4,11 @@ add_library(aimbot_stack_robot
   src/localizer.cpp
   src/scan_tour.cpp
   src/robot_program.cpp
+  src/robot_program_resume.cpp
   src/robot_config_yaml.cpp
   src/mission.cpp
+  src/checkpoint.cpp
+  src/localizer_log.cpp
 )
 target_include_directories(aimbot_stack_robot PUBLIC include)
 target_link_libraries(aimbot_stack_robot

@@ -4,14 +4,14 @@
 
 namespace aimbot::tools {
 
-BackendHandle make_backend(const Scenario& sc, const hal::RobotDescription& robot, std::uint64_t seed) {
+BackendHandle make_backend(const Scenario& sc, const hal::RobotDescription& robot, std::uint64_t seed, const hal::Pose2* start) {
   BackendHandle h;
   switch (sc.backend) {
     case hal::BackendKind::kSim: {
       sim::SimConfig config = sc.sim;
       config.seed = seed;
       h.world = std::make_unique<sim::World>(sim::load_world(sc.world_path));
-      auto s = std::make_unique<sim::Simulator>(*h.world, robot, config, sc.start, sc.obstacles);
+      auto s = std::make_unique<sim::Simulator>(*h.world, robot, config, start ? *start : sc.start, sc.obstacles);
       h.sim = s.get();
       h.backend = std::move(s);
       break;

@@ -22,6 +22,8 @@ struct BackendHandle {
 };
 
 // Throws InputError for a backend that cannot be built (a bad world or log).
-BackendHandle make_backend(const Scenario& scenario, const hal::RobotDescription& robot, std::uint64_t seed);
+// `start` (sim) replaces the scenario's start pose (a resumed run).
+BackendHandle make_backend(const Scenario& scenario, const hal::RobotDescription& robot, std::uint64_t seed,
+                           const hal::Pose2* start = nullptr);
 
 }  // namespace aimbot::tools

@@ -34,7 +34,8 @@ namespace fs = std::filesystem;
 
 const char* kUsage =
     "usage:\n"
-    "  aimbot run SCENARIO.yaml --out DIR [--seed N] [--world WORLD.sdf --start X Y YAW_DEG] [--quiet]\n"
+    "  aimbot run SCENARIO.yaml --out DIR [--seed N] [--world WORLD.sdf --start X Y YAW_DEG] [--quiet] [--resume]\n"
+    "                                       (--resume: a killed mission goes on from DIR's checkpoint)\n"
     "  aimbot sweep SCENARIO.yaml --out DIR [--seeds 1-20] [--worlds 1-5] [--jobs N]   (worlds: generator seeds)\n"
     "  aimbot report RUN_DIR                (report.html again from RUN_DIR/metrics.json and its images)\n"
     "  aimbot sense WORLD.sdf --pose X Y YAW_DEG --out DIR [--pan DEG] [--tilt DEG] [--seed N]\n"
@@ -105,7 +106,7 @@ std::uint64_t parse_seed(const Args& a) {
 }
 
 int cmd_run(int argc, char** argv) {
-  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}, {"--world", 1}, {"--start", 3}});
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}, {"--world", 1}, {"--start", 3}, {"--resume", 0}});
   if (a.positional.size() != 1) throw InputError("command line: run takes one SCENARIO.yaml");
   aimbot::tools::Scenario sc = aimbot::tools::load_scenario(a.positional[0]);
   // Another world for the same task (a sweep over generated worlds): its
@@ -122,6 +123,7 @@ int cmd_run(int argc, char** argv) {
   opt.out_dir = a.need("--out");
   if (a.flag("--seed")) opt.seed = parse_seed(a);
   opt.quiet = a.flag("--quiet") != nullptr;
+  opt.resume = a.flag("--resume") != nullptr;
   const auto report = aimbot::tools::run_scenario(sc, opt);
   std::printf("scenario %s: %s\n", sc.name.c_str(), report.passed() ? "PASSED" : "FAILED");
   for (const auto& [k, v] : report.metrics) std::printf("  %-24s %.6g\n", k.c_str(), v);

@@ -27,14 +27,14 @@ std::string note_lines(const char* title, const std::vector<stack::exploration::
 
 }  // namespace
 
-void score_mission(const stack::robot::Mission& mission, const Observer& obs, const MissionTimeline& timeline, const sim::Simulator& sim,
+void score_mission(const stack::robot::Mission& mission, const stack::robot::ScanTour* tour, const Observer& obs, const MissionTimeline& timeline, const sim::Simulator& sim,
                    const hal::RobotDescription& robot, const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map,
                    const hal::OccupancyGrid& truth_grid, const Scenario& sc, const std::string& out_dir, eval::MetricsReport& r,
                    std::vector<std::string>& images) {
   const hal::Pose2& start = sc.start;
   const double lidar_range_m = sc.sim.lidar.range_max_m;
   using stack::exploration::ExplorationStatus;
-  const stack::exploration::Explorer& ex = mission.explorer();
+  const stack::robot::ExplorationRecord ex = mission.exploration();
   const hal::OccupancyGrid& area = timeline.reachable_area();
   r.set("mission_completed", mission.phase() == stack::robot::MissionPhase::kDone ? 1.0 : 0.0);
   r.set("explored_fraction", eval::explored_fraction(area, slam_map, T_world_map));
@@ -69,11 +69,11 @@ void score_mission(const stack::robot::Mission& mission, const Observer& obs, co
   r.set("exploration_oracle_complete", oracle.status == stack::exploration::ExplorationStatus::kComplete ? 1.0 : 0.0);
   const double ended = mission.explore_ended_s() >= 0.0 ? mission.explore_ended_s() : sim.time();
   r.set("exploration_time_s", ended - std::max(0.0, mission.explore_started_s()));
-  r.set("exploration_complete", ex.status() == ExplorationStatus::kComplete ? 1.0 : 0.0);
-  r.set("exploration_stopped_by_budget", ex.status() == ExplorationStatus::kTimeBudget ? 1.0 : 0.0);
-  r.set("exploration_goals", static_cast<double>(ex.goals_issued().size()));
-  r.set("exploration_blacklisted", static_cast<double>(ex.blacklist().size()));
-  r.set("exploration_frontiers_left", static_cast<double>(ex.left_unexplored().size()));
+  r.set("exploration_complete", ex.status == ExplorationStatus::kComplete ? 1.0 : 0.0);
+  r.set("exploration_stopped_by_budget", ex.status == ExplorationStatus::kTimeBudget ? 1.0 : 0.0);
+  r.set("exploration_goals", static_cast<double>(ex.goals_issued.size()));
+  r.set("exploration_blacklisted", static_cast<double>(ex.blacklist.size()));
+  r.set("exploration_frontiers_left", static_cast<double>(ex.left_unexplored.size()));
   r.set("mission_time_s", sim.time());
 
   // The built map with what the robot did on it, in its own frame: the
@@ -88,16 +88,16 @@ void score_mission(const stack::robot::Mission& mission, const Observer& obs, co
     }
     return out;
   };
-  std::vector<Eigen::Vector2d> tour;
-  if (mission.scan_plan())
-    for (const auto& g : mission.scan_plan()->goals) tour.push_back(g.position_m);
+  std::vector<Eigen::Vector2d> tour_xy;
+  if (tour)
+    for (const auto& stop : tour->stops()) tour_xy.push_back(stop.position_m);
   using C = eval::MapComparisonColours;
   const std::vector<std::array<std::uint8_t, 3>> cells = eval::map_comparison_rgb(truth_grid, slam_map, T_world_map);
   eval::render_map_png(slam_map,
                        {{"true path", eval::transform(T_world_map.inverse(), obs.truth()), {20, 140, 40}},
                         {"robot's estimate of its path", obs.robot_map_poses(), {150, 60, 170}},
-                        {"exploration goals (frontiers), in order", points(ex.goals_issued()), {230, 120, 0}},
-                        {"scan tour", points(tour), {40, 60, 220}},
+                        {"exploration goals (frontiers), in order", points(ex.goals_issued), {230, 120, 0}},
+                        {"scan tour", points(tour_xy), {40, 60, 220}},
                         {"built wall, true wall (black)", {}, C::kWall},
                         {"built wall the truth lacks", {}, C::kFalseWall},
                         {"true wall the map calls free", {}, C::kMissedWall},
@@ -108,9 +108,9 @@ void score_mission(const stack::robot::Mission& mission, const Observer& obs, co
 
   std::string text = std::string("mission: ") + stack::robot::to_string(mission.phase()) +
                      (mission.failure().empty() ? "" : " (" + mission.failure() + ")") + "\n";
-  text += std::string("exploration: ") + stack::exploration::to_string(ex.status()) + (ex.stop_reason().empty() ? "" : ": " + ex.stop_reason()) + "\n";
-  text += note_lines("blacklisted", ex.blacklist(), T_world_map);
-  text += note_lines("left unexplored", ex.left_unexplored(), T_world_map);
+  text += std::string("exploration: ") + stack::exploration::to_string(ex.status) + (ex.stop_reason.empty() ? "" : ": " + ex.stop_reason) + "\n";
+  text += note_lines("blacklisted", ex.blacklist, T_world_map);
+  text += note_lines("left unexplored", ex.left_unexplored, T_world_map);
   char yard[160];
   std::snprintf(yard, sizeof yard, "yardstick (the same explorer, perfect mapping and motion): %.1f m, %d goals, ", oracle.path_m, oracle.goals);
   text += yard + std::string(stack::exploration::to_string(oracle.status)) + (oracle.stop_reason.empty() ? "" : ": " + oracle.stop_reason) + "\n";

@@ -22,11 +22,12 @@
 
 namespace aimbot::tools {
 
+// `tour` is the robot's scan tour (none when it never planned one);
 // `slam_map` in the robot's map frame, which is T_world_map in the world;
 // `truth_grid` the world's LiDAR-height grid; the scenario gives the true
 // start, the LiDAR the map is judged seeable with, and the explorer's and
 // costmap's options for the yardstick (exploration_yardstick.hpp).
-void score_mission(const stack::robot::Mission& mission, const Observer& obs, const MissionTimeline& timeline, const sim::Simulator& sim,
+void score_mission(const stack::robot::Mission& mission, const stack::robot::ScanTour* tour, const Observer& obs, const MissionTimeline& timeline, const sim::Simulator& sim,
                    const hal::RobotDescription& robot, const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map,
                    const hal::OccupancyGrid& truth_grid, const Scenario& sc, const std::string& out_dir, eval::MetricsReport& r,
                    std::vector<std::string>& images);

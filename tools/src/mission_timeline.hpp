@@ -32,6 +32,11 @@ class MissionTimeline {
   const hal::OccupancyGrid& reachable_area() const { return area_; }
   // (simulated time s, explored fraction) in time order.
   const std::vector<std::pair<double, double>>& coverage() const { return coverage_; }
+  // A resumed run: the samples of the lives before go on.
+  void restore(std::vector<std::pair<double, double>> coverage) {
+    coverage_ = std::move(coverage);
+    if (!coverage_.empty()) next_s_ = coverage_.back().first + period_s_;
+  }
   // Writes coverage_over_time.png and pose_error_over_time.png into out_dir
   // and appends their names to `images`. `explore_ended_s` (< 0: not ended)
   // is marked as the end of exploration.

@@ -9,13 +9,30 @@ namespace aimbot::tools {
 
 Observer::Observer(const sim::Simulator& sim, const stack::robot::RobotProgram& robot, bool score_localization)
     : sim_(sim), robot_(robot), score_localization_(score_localization),
-      log_every_steps_(std::max<std::int64_t>(1, std::llround(0.1 / sim.dt_s()))) {
+      log_every_steps_(std::max<std::int64_t>(1, std::llround(0.1 / sim.dt_s()))), scans_seen_(sim.scans_taken()),
+      scans_saved_(robot.scans_saved()), frames_seen_(sim.frames_taken()), collisions_seen_(sim.collisions()),
+      overhangs_seen_(sim.overhang_collisions()) {
   log();
+}
+
+void Observer::restore(const Record& r) {
+  if (!r.wheel.empty()) T_wheel_offset_ = r.wheel.back().T;
+  const Record now = record();  // the first entry, logged at construction
+  truth_ = r.truth;
+  wheel_ = r.wheel;
+  estimate_ = r.estimate;
+  camera_truth_ = r.camera_truth;
+  contacts_ = r.contacts;
+  exploration_path_m_ = r.exploration_path_m;
+  // This life's first entry, unless the last life logged the same instant.
+  if (truth_.empty() || truth_.back().stamp < now.truth.front().stamp - 1e-9) log();
 }
 
 void Observer::log() {
   truth_.push_back({sim_.time(), sim_.true_T_world_base()});
-  wheel_.push_back(io::pose2_to_stamped(sim_.time(), robot_.wheel_odometry()));
+  hal::StampedPose wheel = io::pose2_to_stamped(sim_.time(), robot_.wheel_odometry());
+  wheel.T = T_wheel_offset_ * wheel.T;
+  wheel_.push_back(wheel);
   estimate_.push_back(io::pose2_to_stamped(sim_.time(), robot_.T_map_base()));
 }
 

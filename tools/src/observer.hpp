@@ -43,6 +43,18 @@ class Observer {
   const std::vector<Contact>& contacts() const { return contacts_; }
   double exploration_path_m() const { return exploration_path_m_ >= 0.0 ? exploration_path_m_ : sim_.true_distance_m(); }
 
+  // What it has logged, for a run that continues this one (run_checkpoint).
+  struct Record {
+    std::vector<hal::StampedPose> truth, wheel, estimate, camera_truth;
+    std::vector<Contact> contacts;
+    double exploration_path_m = -1.0;  // < 0: exploration had not ended
+  };
+  Record record() const { return {truth_, wheel_, estimate_, camera_truth_, contacts_, exploration_path_m_}; }
+  // Right after construction, in a resumed run: the logs go on from `r`.
+  // The new robot program's wheel odometry starts at zero again; it is
+  // logged from where the last life's ended.
+  void restore(const Record& r);
+
  private:
   void log();
   const sim::Simulator& sim_;
@@ -55,6 +67,7 @@ class Observer {
   bool scan_saved_now_ = false;
   double exploration_path_m_ = -1.0;
   std::vector<Contact> contacts_;
+  Eigen::Isometry3d T_wheel_offset_ = Eigen::Isometry3d::Identity();
   int collisions_seen_ = 0, overhangs_seen_ = 0;
 };
 

@@ -113,7 +113,8 @@ void write_events(const stack::robot::RobotProgram& program, const std::string& 
 eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Simulator& sim, const hal::RobotDescription& robot,
                               const hal::OccupancyGrid& truth_grid, const stack::robot::RobotProgram& program,
                               const Observer& obs, const GoalHarness* goals, const ScanScoring* scoring,
-                              const stack::planning::ScanPlan* tour_plan, const MissionTimeline* timeline) {
+                              const stack::planning::ScanPlan* tour_plan, const MissionTimeline* timeline,
+                              const JudgeCheckpoint* resumed) {
   eval::MetricsReport r;
   r.scenario = sc.name;
   io::write_tum(rec.out_dir + "/groundtruth.tum", obs.truth());
@@ -148,9 +149,9 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
   }
   if (sc.robot_drives()) write_events(program, rec.out_dir + "/events.txt");
   write_contacts(obs, rec.out_dir + "/collisions.csv");
-  if (tour_plan) {
+  if (tour_plan || (program.mission() && program.scan_tour())) {
     const auto* t = program.scan_tour();
-    r.set("tour_goals", static_cast<double>(tour_plan->goals.size()));
+    r.set("tour_goals", static_cast<double>(tour_plan ? tour_plan->goals.size() : t->stops().size()));
     r.set("tour_stops_reached", t ? t->stats().stops_reached : 0);
     r.set("tour_stops_skipped", t ? t->stats().stops_skipped : 0);
     r.set("tour_shots", t ? t->stats().shots_taken : 0);
@@ -160,13 +161,15 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
     scoring->finish(T_world_map, truth_grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), r, &rec.images);
   if (const stack::robot::Mission* mission = program.mission(); mission && robot_map) {
     AIMBOT_CHECK(timeline != nullptr, "a mission run keeps its timeline");
-    score_mission(*mission, obs, *timeline, sim, robot, *robot_map, T_world_map, truth_grid, sc, rec.out_dir, r, rec.images);
+    score_mission(*mission, program.scan_tour(), obs, *timeline, sim, robot, *robot_map, T_world_map, truth_grid, sc, rec.out_dir, r, rec.images);
     // The mission's figures under the names its issue gives them.
     // Completeness of all the scannable wall surface, not only of what the
     // shots saw.
     for (const auto& [alias, name] : {std::pair{"ate_rmse_m", "slam_ate_se2_m"}, std::pair{"recon_completeness", "recon_wall_completeness"}})
       if (const auto v = r.get(name)) r.set(alias, *v);
-    r.set("wall_time_s", rec.wall_s);
+    // A resumed run: the wall time of all its lives.
+    r.set("wall_time_s", rec.wall_s + (resumed ? resumed->wall_s : 0.0));
+    r.set("mission_resumes", program.resumes());
   }
   if (sc.plan.enabled) {
     run_plan_in_scenario(sc.plan, robot_map ? *robot_map : truth_grid, robot_map ? obs.truth().front().T : Eigen::Isometry3d::Identity(),

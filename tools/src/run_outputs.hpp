@@ -1,7 +1,8 @@
 // Scoring and writing a scenario run's results: the figures of each part
 // (odometry, SLAM, AMCL, navigation, scans, plans) against the truth, the
 // TUM files and maps, metrics.json and report.html. Evaluation code: the
-// robot program is read, never changed.
+// robot program is read, never changed. `resumed`: the judge's checkpoint a
+// resumed mission went on from (its logs are already in the observer).
 #pragma once
 
 #include <string>
@@ -12,6 +13,7 @@
 #include "aimbot/stack/robot/robot_program.hpp"
 #include "goal_harness.hpp"
 #include "observer.hpp"
+#include "run_checkpoint.hpp"
 #include "scan_session.hpp"
 #include "scenario.hpp"
 
@@ -29,7 +31,8 @@ struct RunRecord {
 eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Simulator& sim, const hal::RobotDescription& robot,
                               const hal::OccupancyGrid& truth_grid, const stack::robot::RobotProgram& program,
                               const Observer& observer, const GoalHarness* goals, const ScanScoring* scoring,
-                              const stack::planning::ScanPlan* tour_plan, const MissionTimeline* timeline = nullptr);
+                              const stack::planning::ScanPlan* tour_plan, const MissionTimeline* timeline = nullptr,
+                              const JudgeCheckpoint* resumed = nullptr);
 
 eval::MetricsReport score_replay(RunRecord& rec, const stack::robot::RobotProgram& program, std::size_t dropped_records);
 

@@ -16,6 +16,7 @@
 #include "backend_factory.hpp"
 #include "frame_io.hpp"
 #include "goal_harness.hpp"
+#include "mission_resume.hpp"
 #include "mission_timeline.hpp"
 #include "observer.hpp"
 #include "progress.hpp"
@@ -38,15 +39,19 @@ RunRecord make_record(const Scenario& sc, const RunOptions& opt, Clock::time_poi
 }
 
 // What a run writes: a rerun into the same folder must not leave the last
-// run's results beside its own.
-void clear_previous_outputs(const std::string& dir) {
+// run's results beside its own. A resumed run keeps its scans and checkpoint.
+void clear_previous_outputs(const std::string& dir, bool resuming) {
   fs::create_directories(dir);
   for (const char* name : {"metrics.json", "report.html", "trajectories.png", "slam_map.png", "slam_map.yaml", "slam_map.pgm",
                            "slam_trajectory.tum", "groundtruth.tum", "odometry.tum", "robot_estimate.tum", "camera_groundtruth.tum", "plan.json",
                            "plan.png", "navigation.png", "events.txt", "goals.csv", "exploration.txt", "collisions.csv", "mission_map.png", "coverage_over_time.png", "pose_error_over_time.png", "residual_per_scan.png", "coverage_per_room.png", "model_view_1.png", "model_view_2.png",
                            "model_view_3.png", "error_view_1.png", "error_view_2.png", "error_view_3.png", "truth_view_1.png",
-                           "truth_view_2.png", "truth_view_3.png", "scans", "reconstruction", "frames"})
+                           "truth_view_2.png", "truth_view_3.png", "scans", "reconstruction", "frames", "checkpoint",
+                           "scans_after_checkpoint"}) {
+    const std::string n = name;
+    if (resuming && (n == "scans" || n == "checkpoint" || n == "scans_after_checkpoint")) continue;
     fs::remove_all(fs::path(dir) / name);
+  }
 }
 
 eval::MetricsReport run_replay(const Scenario& sc, const RunOptions& opt, const hal::RobotDescription& robot, BackendHandle& h,
@@ -88,13 +93,23 @@ ScanScoring::Scannable scannable_for(const Scenario& sc, const sim::CameraConfig
 
 eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   const auto wall_start = Clock::now();
-  clear_previous_outputs(opt.out_dir);
-  const hal::RobotDescription robot = hal::load_robot_description(sc.robot_path);
   sim::SimConfig config = sc.sim;
   if (opt.seed) config.seed = *opt.seed;
-  BackendHandle backend = make_backend(sc, robot, config.seed);
+  std::optional<Resume> resume;
+  if (opt.resume) {
+    if (!sc.mission.enabled) throw InputError(sc.path + ": --resume: only a mission (a `mission:` block) resumes");
+    if (!sc.obstacles.empty()) throw InputError(sc.path + ": --resume: a mission with moving obstacles cannot resume yet");
+    resume = load_resume(sc, config.seed, opt.out_dir);
+    if (!resume)
+      std::fprintf(stderr, "%s: no checkpoint yet (the run ended before its tour began): the mission starts again\n", opt.out_dir.c_str());
+  }
+  clear_previous_outputs(opt.out_dir, resume.has_value());
+  const hal::RobotDescription robot = hal::load_robot_description(sc.robot_path);
+  // A resumed run's world goes on where it was.
+  BackendHandle backend = make_backend(sc, robot, config.seed, resume ? &resume->judge.true_pose : nullptr);
   if (backend.replay) return run_replay(sc, opt, robot, backend, wall_start);
   sim::Simulator& sim = *backend.sim;
+  if (resume) sim.resume(resume->judge.sim);
   // The saved map a robot localizes in is the world's true grid, exported as
   // a map_server file and read back like any saved map.
   const hal::OccupancyGrid truth_grid = sim::occupancy_slice(sim.scene(), robot.T_footprint_laser().translation().z(), 0.05);
@@ -108,8 +123,11 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   if (amcl && !sc.robot_initial_pose_given) cfg.localization.initial_pose = sc.start;
   std::optional<hal::OccupancyGrid> saved_map;
   if (amcl || (sc.tour.enabled && cfg.localization.mode != stack::robot::LocalizationMode::kSlam)) saved_map = io::read_map(map_path);
+  if (sc.mission.enabled) cfg.checkpoint_folder = checkpoint_dir(opt.out_dir);
   stack::robot::RobotProgram program(sim.interfaces(), robot, cfg, saved_map);
+  if (resume) program.resume_mission(sc.mission.options, resume->robot);
   Observer observer(sim, program, amcl);
+  if (resume) observer.restore(resume->judge.observer);
 
   std::unique_ptr<ScriptedHarness> scripted;
   if (sc.scripted() || sc.capture.every_m > 0.0 || (!sc.robot_drives()))
@@ -139,6 +157,11 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
                                                  Eigen::Translation3d(sc.start.x_m, sc.start.y_m, 0.0) *
                                                      Eigen::AngleAxisd(sc.start.yaw_rad, Eigen::Vector3d::UnitZ()));
   if (scoring && sc.mission.enabled) scoring->score_scannable(scannable_for(sc, config.camera, truth_grid, robot, timeline->reachable_area()));
+  if (resume) {
+    timeline->restore(resume->judge.coverage);
+    if (scoring) scoring->restore(resume->judge.scan_truth, resume->judge.surface_seen);
+  }
+  int judged_checkpoint = resume ? resume->robot.sequence : 0;
   FrameWriter frames(opt.out_dir + "/frames", sc.capture.save_frames);
   std::size_t frames_seen = 0;
   bool kidnapped = false, done = false;
@@ -180,6 +203,12 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     program.tick();
     observer.observe();
     if (timeline) timeline->observe(program, sim.time());
+    if (program.checkpoint_sequence() != judged_checkpoint) {
+      judged_checkpoint = program.checkpoint_sequence();
+      write_judge_checkpoint(checkpoint_dir(opt.out_dir),
+                             judge_state(sc, config.seed, sim, program, observer, *timeline, scoring.get(), resume ? &resume->judge : nullptr,
+                                         std::chrono::duration<double>(Clock::now() - wall_start).count()));
+    }
     if (sim.frames_taken() != frames_seen) {
       frames_seen = sim.frames_taken();
       frames.write(*sim.last_rendered_frame());
@@ -200,7 +229,8 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   rec.task_completed = done;
   const stack::planning::ScanPlan* plan = tour_plan ? &*tour_plan : nullptr;
   if (program.mission() && program.mission()->scan_plan()) plan = &*program.mission()->scan_plan();
-  eval::MetricsReport report = score_sim(sc, rec, sim, robot, truth_grid, program, observer, goals.get(), scoring.get(), plan, timeline.get());
+  eval::MetricsReport report = score_sim(sc, rec, sim, robot, truth_grid, program, observer, goals.get(), scoring.get(), plan, timeline.get(),
+                                         resume ? &resume->judge : nullptr);
   return finish_report(sc, rec, report);
 }
 

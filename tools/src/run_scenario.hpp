@@ -18,6 +18,9 @@ struct RunOptions {
   std::string out_dir;
   std::optional<std::uint64_t> seed;  // overrides the scenario's
   bool quiet = false;
+  // A mission killed on its tour goes on from out_dir's checkpoint
+  // (mission_resume.hpp); without one it starts again.
+  bool resume = false;
 };
 
 // Writes groundtruth.tum, odometry.tum, metrics.json, report.html (+ PNG)

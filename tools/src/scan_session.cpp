@@ -54,6 +54,13 @@ void ScanScoring::record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T
   visibility_.add_frame(frame, true_depth_, T_world_camera_true);
 }
 
+void ScanScoring::restore(const std::vector<Eigen::Isometry3d>& truth, const std::vector<std::uint8_t>& seen) {
+  if (!visibility_.restore_seen(seen))
+    throw InputError("checkpoint: " + std::to_string(seen.size()) + " surface samples recorded, this world has " +
+                     std::to_string(visibility_.seen().size()) + " (another world or scenario?)");
+  truth_ = truth;
+}
+
 // Each scan's registration residual (the robot's own figure) beside its
 // final camera position error (the judge's): a residual that stays low
 // while the error grows is a registration that converged to the wrong place.

@@ -49,6 +49,12 @@ class ScanScoring {
   // One frame the robot saved as a scan, as rendered, with its true pose.
   void record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_world_camera_true);
   std::size_t scans() const { return truth_.size(); }
+  // For a run that continues this one (run_checkpoint.hpp): each scan's
+  // true pose and the surface samples seen so far; restore() throws
+  // InputError when `seen` is not this world's sampling.
+  const std::vector<Eigen::Isometry3d>& scan_truth() const { return truth_; }
+  const std::vector<std::uint8_t>& surface_seen() const { return visibility_.seen(); }
+  void restore(const std::vector<Eigen::Isometry3d>& truth, const std::vector<std::uint8_t>& seen);
 
   // Also score the model against all the scannable wall surface of the
   // world (eval::scannable_walls from the true start, with the planner's

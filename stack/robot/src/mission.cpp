@@ -30,6 +30,33 @@ Mission::Mission(const MissionOptions& options) : options_(options), explorer_(o
   if (!options_.survey_first) phase_ = MissionPhase::kExplore;
 }
 
+Mission::Mission(const MissionOptions& options, const RobotCheckpoint& resumed) : options_(options), explorer_(options.exploration) {
+  const ExplorationRecord& e = resumed.exploration;
+  survey_requested_ = true;
+  if (resumed.exploring) {
+    phase_ = MissionPhase::kExplore;
+    explore_started_s_ = e.started_s;
+    explorer_.restore({e.started_s, e.blacklist, e.goals_issued, e.failed_at});
+  } else {
+    phase_ = resumed.tour.stop >= resumed.stops.size() ? MissionPhase::kDone : MissionPhase::kTour;
+    restored_ = e;
+  }
+}
+
+ExplorationRecord Mission::exploration() const {
+  if (restored_) return *restored_;
+  ExplorationRecord r;
+  r.status = explorer_.status();
+  r.stop_reason = explorer_.stop_reason();
+  r.blacklist = explorer_.blacklist();
+  r.left_unexplored = explorer_.left_unexplored();
+  r.goals_issued = explorer_.goals_issued();
+  r.failed_at = explorer_.memory().failed_at;
+  r.started_s = explore_started_s_;
+  r.ended_s = explore_ended_s_;
+  return r;
+}
+
 void Mission::enter(MissionPhase p, hal::Stamp now) {
   phase_ = p;
   if (p == MissionPhase::kExplore) explore_started_s_ = now;

@@ -1,6 +1,7 @@
 #include "aimbot/stack/robot/robot_program.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/scan_folder.hpp"
@@ -73,6 +74,11 @@ RobotProgram::RobotProgram(const hal::RobotInterfaces& io, const hal::RobotDescr
   if (config_.drive && !io_.drive) throw InputError("robot program: driving needs a drive base (this backend has none)");
   if (config_.scans.mode != ScanSaving::kOff && !io_.camera) throw InputError("robot program: saving scans needs a camera");
   if (saved_map_) global_.set_static_map(*saved_map_);
+  if (!config_.checkpoint_folder.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(config_.checkpoint_folder, ec);
+    if (ec) throw InputError(config_.checkpoint_folder + ": cannot create the checkpoint folder: " + ec.message());
+  }
 }
 
 RobotProgram::~RobotProgram() = default;
@@ -88,6 +94,9 @@ void RobotProgram::tick() {
   const hal::Stamp now = io_.clock->now();
   if (!started_) {
     started_ = true;
+    // A new log, unless resume_mission() goes on with the last one.
+    if (!config_.checkpoint_folder.empty() && !log_)
+      log_ = std::make_unique<LocalizerLogWriter>(localizer_log_path(config_.checkpoint_folder));
     next_control_s_ = now;
     if (!global_.has_map() && config_.localization.mode == LocalizationMode::kOdometry)
       global_.set_static_map(unknown_grid(T_map_base(), 30.0, config_.costmap.resolution_m));
@@ -118,11 +127,18 @@ void RobotProgram::read_sensors() {
   // The EKF predicts with the odometry increment since its last prediction
   // and fuses the gyro integrated over the same interval: odometry enters at
   // the sensors' times, not at every tick.
-  if ((imu || scan) && (io_.drive || io_.odometry)) localizer_.add_odometry(wheel_pose_, now);
-  if (imu) localizer_.add_imu(*imu);
+  if ((imu || scan) && (io_.drive || io_.odometry)) {
+    localizer_.add_odometry(wheel_pose_, now);
+    if (log_) log_->odometry(wheel_pose_, now);
+  }
+  if (imu) {
+    localizer_.add_imu(*imu);
+    if (log_) log_->imu(*imu);
+  }
   if (scan) {
     last_scan_s_ = scan->stamp;
     localizer_.add_scan(*scan);
+    if (log_) log_->scan(*scan);
     // The costmaps serve the robot's own driving only.
     if (config_.drive) {
       const hal::Pose2 T_odom_base = localizer_.T_odom_base();
@@ -185,6 +201,7 @@ void RobotProgram::control() {
   }
   if (mission_) mission_->step(*this);
   if (tour_ && !tour_->done()) tour_->step(*this);
+  maybe_checkpoint();
   navigation::NavInput in;
   in.now = now;
   in.T_map_base = localizer_.T_map_base();

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "aimbot/hal/error.hpp"
+
 namespace aimbot::stack::robot {
 
 std::vector<ScanStop> stops_from_plan(const planning::ScanPlan& plan) {
@@ -16,6 +18,17 @@ std::vector<ScanStop> stops_from_plan(const planning::ScanPlan& plan) {
 }
 
 ScanTour::ScanTour(std::vector<ScanStop> stops, double settle_s) : stops_(std::move(stops)), settle_s_(settle_s) {
+  stats_.stops = static_cast<int>(stops_.size());
+}
+
+ScanTour::ScanTour(std::vector<ScanStop> stops, double settle_s, const TourProgress& from) : ScanTour(std::move(stops), settle_s) {
+  const bool past = from.stop > stops_.size() || (from.stop < stops_.size() && from.shot >= stops_[from.stop].shots.size()) ||
+                    (from.stop == stops_.size() && from.shot != 0);
+  if (past) throw InputError("scan tour: resumed at stop " + std::to_string(from.stop) + " shot " + std::to_string(from.shot) +
+                             ", past the tour's " + std::to_string(stops_.size()) + " stops");
+  stop_ = from.stop;
+  shot_ = from.shot;
+  stats_ = from.stats;
   stats_.stops = static_cast<int>(stops_.size());
 }
 
@@ -40,7 +53,8 @@ void ScanTour::step(RobotActions& robot) {
       const NavStatus s = robot.navigation_status();
       if (s == NavStatus::kActive) break;
       if (s == NavStatus::kSucceeded) {
-        if (phase_ == Phase::kDrive) ++stats_.stops_reached;
+        // (A tour resumed in the middle of a stop reached it before.)
+        if (phase_ == Phase::kDrive && shot_ == 0) ++stats_.stops_reached;
         robot.point_camera(shot.pan_rad, shot.tilt_rad);
         settle_from_s_ = robot.now();
         phase_ = Phase::kAim;

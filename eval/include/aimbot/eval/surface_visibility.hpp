@@ -22,6 +22,13 @@ class SurfaceVisibility {
   // exact depth per pixel (row-major, +inf where nothing is hit).
   void add_frame(const hal::RgbdFrame& measured, const std::vector<float>& true_depth_m, const Eigen::Isometry3d& T_world_camera);
   const std::vector<std::uint8_t>& seen() const { return seen_; }
+  // Flags kept from before (a resumed run); false when their count is not
+  // this sampling's.
+  bool restore_seen(const std::vector<std::uint8_t>& seen) {
+    if (seen.size() != seen_.size()) return false;
+    seen_ = seen;
+    return true;
+  }
   const std::vector<Eigen::Vector3f>& points() const { return points_; }
   const std::vector<Eigen::Vector3f>& normals() const { return normals_; }
 

@@ -14,6 +14,11 @@
 
 namespace aimbot::io {
 
+// For files this program writes and CheckedYaml reads back: a double that
+// round-trips exactly, and any text as a double-quoted scalar.
+std::string yaml_number(double v);
+std::string yaml_quoted(const std::string& text);
+
 class CheckedYaml {
  public:
   // Parses a file; throws InputError("FILE: line N: ...") on syntax errors.

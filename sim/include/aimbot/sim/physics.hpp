@@ -73,6 +73,12 @@ class BaseDynamics {
   // (given at construction: the LiDAR's plane), such as table tops.
   int overhang_collision_count() const { return overhang_collisions_; }
   bool in_contact() const { return in_contact_; }
+  // The counts of a run this one continues (Simulator::resume).
+  void restore_counts(int collisions, int overhang_collisions, double contact_time_s) {
+    collisions_ = collisions;
+    overhang_collisions_ = overhang_collisions;
+    contact_time_s_ = contact_time_s;
+  }
   double contact_time_s() const { return contact_time_s_; }
 
  private:

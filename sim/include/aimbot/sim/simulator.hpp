@@ -34,6 +34,18 @@ struct SimConfig {
   DriveConfig drive;
 };
 
+// Where a simulated run stood, for one that continues it (a mission resumed
+// after its program was killed: the world goes on at the same time, with
+// the robot where it was and the judge's counts kept).
+struct SimResume {
+  std::int64_t step_index = 0;
+  double distance_m = 0.0;
+  int collisions = 0, overhang_collisions = 0;
+  double contact_time_s = 0.0;
+  std::size_t scans_taken = 0, frames_taken = 0;
+  double pan_rad = 0.0, tilt_rad = 0.0;
+};
+
 // The sim backend: advance() is one physics step.
 class Simulator : public hal::Backend {
  public:
@@ -55,6 +67,12 @@ class Simulator : public hal::Backend {
   double time() const { return static_cast<double>(step_index_) * dt_s_; }
   std::int64_t step_index() const { return step_index_; }
   double dt_s() const { return dt_s_; }
+
+  // Right after construction (with the robot's pose at `start`): time and
+  // counts go on from `state`. Moving obstacles start again from their paths'
+  // beginnings.
+  void resume(const SimResume& state);
+  SimResume resume_state() const;
 
   // Test harness only: carries the robot to `pose` (the wheels do not turn,
   // so odometry does not see it: a kidnapping).

@@ -77,10 +77,27 @@ struct FrontierNote {
   std::string reason;
 };
 
+// What an explorer remembers across targets (a resumed mission restores it):
+// when it began (its time budget), the blacklist, the goals it gave, and
+// where a drive failed once.
+struct ExplorerMemory {
+  hal::Stamp started_s = -1.0;
+  std::vector<FrontierNote> blacklist;
+  std::vector<Eigen::Vector2d> issued, failed_at;
+};
+
 class Explorer {
  public:
   explicit Explorer(const ExplorationOptions& options);
   ExplorerStep step(const ExplorerInput& in);
+  ExplorerMemory memory() const { return {started_s_, blacklist_, issued_, failed_at_}; }
+  // Before the first step: goes on from `m` (it chooses a target afresh).
+  void restore(const ExplorerMemory& m) {
+    started_s_ = m.started_s;
+    blacklist_ = m.blacklist;
+    issued_ = m.issued;
+    failed_at_ = m.failed_at;
+  }
 
   ExplorationStatus status() const { return status_; }
   const std::string& stop_reason() const { return stop_reason_; }

@@ -16,6 +16,7 @@
 #include "aimbot/io/checked_yaml.hpp"
 #include "aimbot/stack/exploration/explorer.hpp"
 #include "aimbot/stack/planning/scan_plan.hpp"
+#include "aimbot/stack/robot/checkpoint.hpp"
 
 namespace aimbot::stack::robot {
 
@@ -38,16 +39,22 @@ const char* to_string(MissionPhase p);
 class Mission {
  public:
   explicit Mission(const MissionOptions& options);
+  // A mission resumed from its checkpoint: exploring (its explorer's memory
+  // restored), on its tour (the robot program restores the tour itself), or
+  // done when the tour was.
+  Mission(const MissionOptions& options, const RobotCheckpoint& resumed);
   void step(RobotProgram& robot);
 
   MissionPhase phase() const { return phase_; }
   bool finished() const { return phase_ == MissionPhase::kDone || phase_ == MissionPhase::kFailed; }
   const std::string& failure() const { return failure_; }
-  const exploration::Explorer& explorer() const { return explorer_; }
+  const exploration::Explorer& explorer() const { return explorer_; }  // the live one
+  // How exploration went (so far, while it runs; restored when resumed).
+  ExplorationRecord exploration() const;
   const std::optional<planning::ScanPlan>& scan_plan() const { return plan_; }
   // When each phase began (stamps; negative: not yet).
-  hal::Stamp explore_started_s() const { return explore_started_s_; }
-  hal::Stamp explore_ended_s() const { return explore_ended_s_; }
+  hal::Stamp explore_started_s() const { return restored_ ? restored_->started_s : explore_started_s_; }
+  hal::Stamp explore_ended_s() const { return restored_ ? restored_->ended_s : explore_ended_s_; }
 
  private:
   void enter(MissionPhase p, hal::Stamp now);
@@ -55,6 +62,7 @@ class Mission {
   MissionPhase phase_ = MissionPhase::kSurvey;
   bool survey_requested_ = false;
   exploration::Explorer explorer_;
+  std::optional<ExplorationRecord> restored_;
   bool drive_issued_ = false;
   std::optional<planning::ScanPlan> plan_;
   std::string failure_;

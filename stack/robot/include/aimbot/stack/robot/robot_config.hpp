@@ -59,6 +59,9 @@ struct RobotConfig {
   costmap::CostmapOptions costmap;
   navigation::NavigatorOptions navigation;
   ScanSavingOptions scans;
+  // Where a mission keeps its checkpoint (checkpoint.hpp); empty: none. Set
+  // by the composition root.
+  std::string checkpoint_folder;
   bool drive = true;                   // false: never command the base or the PTU (a harness or a log drives)
   double control_period_s = 0.05;      // navigator + controller (20 Hz)
   double global_costmap_period_s = 1.0;

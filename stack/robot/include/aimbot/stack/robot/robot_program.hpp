@@ -24,6 +24,7 @@
 #include "aimbot/stack/costmap/layered_costmap.hpp"
 #include "aimbot/stack/navigation/navigator.hpp"
 #include "aimbot/stack/robot/localizer.hpp"
+#include "aimbot/stack/robot/localizer_log.hpp"
 #include "aimbot/stack/robot/mission.hpp"
 #include "aimbot/stack/robot/robot_config.hpp"
 #include "aimbot/stack/robot/scan_tour.hpp"
@@ -63,6 +64,15 @@ class RobotProgram : private RobotActions {
   void capture_scan() override;
   // The whole mission (mission.hpp), from where the robot stands.
   void start_mission(const MissionOptions& options);
+  // The mission from its checkpoint (read_robot_checkpoint), right after
+  // construction with the same configuration as the run that wrote it: the
+  // localizer log replayed (its SLAM map and graph rebuilt), then on its tour
+  // at the stop and shot it had reached. InputError when the log is missing,
+  // corrupt, or does not lead to the checkpoint's pose.
+  void resume_mission(const MissionOptions& options, const RobotCheckpoint& checkpoint);
+  // The sequence of the last checkpoint written (0: none yet).
+  int checkpoint_sequence() const { return checkpoint_sequence_; }
+  int resumes() const { return resumes_; }  // how often this mission was resumed
   const Mission* mission() const { return mission_.get(); }
 
   // --- what observers may read ---
@@ -88,6 +98,7 @@ class RobotProgram : private RobotActions {
 
  private:
   void read_sensors();
+  void maybe_checkpoint();
   void control();
   void refresh_slam_map();
   void save_scan(const hal::RgbdFrame& frame);
@@ -120,6 +131,10 @@ class RobotProgram : private RobotActions {
   hal::Stamp capture_requested_at_s_ = 0.0;
   double pan_target_rad_ = 0.0, tilt_target_rad_ = 0.0;
   std::size_t scans_saved_ = 0;
+  int checkpoint_sequence_ = 0, resumes_ = 0;
+  hal::Stamp last_checkpoint_s_ = -1e9;
+  std::optional<TourProgress> checkpointed_;
+  std::unique_ptr<LocalizerLogWriter> log_;  // with a checkpoint folder
 };
 
 }  // namespace aimbot::stack::robot

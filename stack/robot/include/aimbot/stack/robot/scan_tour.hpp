@@ -50,12 +50,21 @@ struct ScanTourStats {
   std::vector<std::string> skipped;  // "stop i: reason"
 };
 
+// Where a tour is: the next stop and shot to take, and what it did so far.
+struct TourProgress {
+  std::size_t stop = 0, shot = 0;
+  ScanTourStats stats;
+};
+
 // How long a shot waits for its frame before it is counted as failed.
 inline constexpr double kCaptureTimeout_s = 5.0;
 
 class ScanTour {
  public:
   ScanTour(std::vector<ScanStop> stops, double settle_s);
+  // Resumed where `from` says (a restarted mission): it drives back to that
+  // stop and takes that shot next. InputError when `from` lies past the tour.
+  ScanTour(std::vector<ScanStop> stops, double settle_s, const TourProgress& from);
   // One control period.
   void step(RobotActions& robot);
   bool done() const { return stop_ >= stops_.size(); }
@@ -63,6 +72,8 @@ class ScanTour {
   // does not point it for driving).
   bool aiming() const { return phase_ == Phase::kAim || phase_ == Phase::kSettle || phase_ == Phase::kCapture; }
   const ScanTourStats& stats() const { return stats_; }
+  const std::vector<ScanStop>& stops() const { return stops_; }
+  TourProgress progress() const { return {stop_, shot_, stats_}; }
 
  private:
   enum class Phase { kStart, kDrive, kTurn, kAim, kSettle, kCapture };
