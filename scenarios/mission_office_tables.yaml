@@ -32,7 +32,7 @@ criteria:
   # The path against the same explorer with perfect mapping and motion.
   - {metric: exploration_path_ratio, op: "<=", threshold: 1.3}
   - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.01}
-  # Of all the scannable wall surface. The goal is 0.95; measured 0.53: the
-  # plan is made on the LiDAR map, which lacks the desk tops, so 4 of 9
-  # stops fall under a desk and are skipped. A floor, far below the goal.
-  - {metric: recon_completeness, op: ">=", threshold: 0.50}
+  # Of all the scannable wall surface, at the goal. The plan is made on the
+  # LiDAR map, which lacks the desk tops; the tour takes a stop that falls
+  # under a desk from beside it (the depth camera's costmap marks).
+  - {metric: recon_completeness, op: ">=", threshold: 0.95}

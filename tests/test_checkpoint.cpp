@@ -116,7 +116,9 @@ class EagerRobot : public RobotActions {
   hal::Stamp now() const override { return t; }
   void navigate_to(const navigation::NavGoal&) override { ++navigations; }
   navigation::NavStatus navigation_status() const override { return navigation::NavStatus::kSucceeded; }
+  navigation::NavFailure navigation_failure() const override { return navigation::NavFailure::kNone; }
   std::string navigation_message() const override { return ""; }
+  std::optional<Eigen::Vector2d> standable_near(const Eigen::Vector2d& p_m, double) const override { return p_m; }
   void point_camera(double, double) override {}
   bool camera_still() const override { return true; }
   void capture_scan() override {}
@@ -138,6 +140,45 @@ TEST(ScanTour, ResumedItTakesOnlyTheShotsItHadLeft) {
   TourProgress past = c.tour;
   past.shot = 2;
   EXPECT_THROW(ScanTour(c.stops, 0.3, past), InputError);
+}
+
+// A stop under a desk top: the robot's costmap says where beside it it can
+// stand; the shots are taken from there, the stop counted as moved.
+class DeskRobot : public EagerRobot {
+ public:
+  std::vector<Eigen::Vector2d> goals;
+  bool occupied_on_the_way = false;
+  void navigate_to(const navigation::NavGoal& g) override { goals.emplace_back(g.T_map_goal.x_m, g.T_map_goal.y_m); }
+  navigation::NavStatus navigation_status() const override {
+    return occupied_on_the_way && goals.size() == 1 ? navigation::NavStatus::kFailed : navigation::NavStatus::kSucceeded;
+  }
+  navigation::NavFailure navigation_failure() const override { return navigation::NavFailure::kGoalOccupied; }
+  std::optional<Eigen::Vector2d> standable_near(const Eigen::Vector2d& p, double) const override {
+    // Known occupied only once the robot set off (the depth camera saw it).
+    if (occupied_on_the_way && goals.empty()) return p;
+    return p + Eigen::Vector2d(0.6, 0.0);
+  }
+};
+
+TEST(ScanTour, AStopWhosePlaceIsOccupiedIsTakenFromBesideIt) {
+  ScanStop stop;
+  stop.position_m = {2.0, 1.0};
+  stop.shots = {{0.0, 0.0, 0.0}, {1.0, 0.5, 0.0}};
+  for (const bool on_the_way : {false, true}) {
+    ScanTour tour({stop}, 0.3);
+    DeskRobot robot;
+    robot.occupied_on_the_way = on_the_way;
+    for (int i = 0; i < 1000 && !tour.done(); ++i) {
+      tour.step(robot);
+      robot.t += 0.05;
+    }
+    ASSERT_TRUE(tour.done());
+    EXPECT_EQ(tour.stats().shots_taken, 2) << on_the_way;
+    EXPECT_EQ(tour.stats().stops_moved, 1);
+    EXPECT_EQ(tour.stats().stops_skipped, 0);
+    ASSERT_GE(robot.goals.size(), 2u);
+    EXPECT_TRUE(robot.goals.back().isApprox(Eigen::Vector2d(2.6, 1.0))) << "the turn for the second shot is made where it stands";
+  }
 }
 
 struct Room {

@@ -106,6 +106,20 @@ TEST(GridFrame, CellsAndCentres) {
   EXPECT_FALSE(f == frame_of(10, 5, 0.1));
 }
 
+TEST(Costmap, NearestStandablePlaceIsTheCellItselfOrTheClosestClearOne) {
+  Costmap c(frame_of(20, 20, 0.1), kInscribedObstacle);  // a desk top everywhere ...
+  for (int r = 0; r < 20; ++r) c.at(15, r) = 100;          // ... but a clear strip at x 1.5-1.6
+  for (int r = 0; r < 20; ++r) c.at(17, r) = 0;            // and a clearer one farther
+  c.at(3, 3) = 252;
+  const Eigen::Vector2d free_here(0.35, 0.35);
+  EXPECT_EQ(*nearest_standable(c, free_here, 1.0, 128), free_here) << "a valid place stays where it is";
+  const auto moved = nearest_standable(c, Eigen::Vector2d(1.05, 1.05), 1.0, 128);
+  ASSERT_TRUE(moved);
+  EXPECT_TRUE(moved->isApprox(Eigen::Vector2d(1.55, 1.05))) << moved->transpose();
+  EXPECT_FALSE(nearest_standable(c, Eigen::Vector2d(1.05, 1.05), 0.4, 128)) << "nothing within reach";
+  EXPECT_TRUE(nearest_standable(c, Eigen::Vector2d(1.05, 1.05), 1.0, 50)->isApprox(Eigen::Vector2d(1.75, 1.05)));
+}
+
 TEST(StaticLayer, ThresholdsAndUnknown) {
   hal::OccupancyGrid g;
   g.width = 5;

@@ -121,7 +121,9 @@ class DeafCamera : public RobotActions {
   hal::Stamp now() const override { return t; }
   void navigate_to(const navigation::NavGoal&) override {}
   navigation::NavStatus navigation_status() const override { return navigation::NavStatus::kSucceeded; }
+  navigation::NavFailure navigation_failure() const override { return navigation::NavFailure::kNone; }
   std::string navigation_message() const override { return ""; }
+  std::optional<Eigen::Vector2d> standable_near(const Eigen::Vector2d& p_m, double) const override { return p_m; }
   void point_camera(double, double) override {}
   bool camera_still() const override { return true; }
   void capture_scan() override { pending = true; }

@@ -154,6 +154,7 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
     r.set("tour_goals", static_cast<double>(tour_plan ? tour_plan->goals.size() : t->stops().size()));
     r.set("tour_stops_reached", t ? t->stats().stops_reached : 0);
     r.set("tour_stops_skipped", t ? t->stats().stops_skipped : 0);
+    r.set("tour_stops_moved", t ? t->stats().stops_moved : 0);
     r.set("tour_shots", t ? t->stats().shots_taken : 0);
     r.set("tour_shots_failed", t ? t->stats().shots_failed : 0);
   }

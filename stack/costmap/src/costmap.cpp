@@ -51,4 +51,24 @@ Costmap costmap_from_occupancy(const hal::OccupancyGrid& grid, int occupied_thre
   return out;
 }
 
+std::optional<Eigen::Vector2d> nearest_standable(const Costmap& inflated, const Eigen::Vector2d& p_m, double max_m, std::uint8_t max_cost) {
+  if (inflated.cost_at(p_m) < kInscribedObstacle) return p_m;
+  const GridFrame& f = inflated.frame();
+  const Eigen::Vector2i c = f.cell_of(p_m);
+  const int r = static_cast<int>(std::ceil(max_m / f.resolution_m));
+  std::optional<Eigen::Vector2d> best;
+  double best_d2 = max_m * max_m;
+  for (int row = c.y() - r; row <= c.y() + r; ++row)
+    for (int col = c.x() - r; col <= c.x() + r; ++col) {
+      if (!f.contains(col, row) || inflated.at(col, row) > max_cost) continue;
+      const Eigen::Vector2d q = f.center_of(col, row);
+      const double d2 = (q - p_m).squaredNorm();
+      if (d2 <= best_d2) {
+        best_d2 = d2;
+        best = q;
+      }
+    }
+  return best;
+}
+
 }  // namespace aimbot::stack::costmap

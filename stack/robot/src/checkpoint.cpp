@@ -50,7 +50,7 @@ std::string yaml_of(const RobotCheckpoint& c) {
        "\n  failed_at: " + points(e.failed_at) + "\n  blacklist: " + notes(e.blacklist) + "\n  left_unexplored: " + notes(e.left_unexplored) + "\n";
   const ScanTourStats& t = c.tour.stats;
   s += "tour:\n  stop: " + std::to_string(c.tour.stop) + "\n  shot: " + std::to_string(c.tour.shot) +
-       "\n  stops_reached: " + std::to_string(t.stops_reached) + "\n  stops_skipped: " + std::to_string(t.stops_skipped) +
+       "\n  stops_reached: " + std::to_string(t.stops_reached) + "\n  stops_skipped: " + std::to_string(t.stops_skipped) + "\n  stops_moved: " + std::to_string(t.stops_moved) +
        "\n  shots_taken: " + std::to_string(t.shots_taken) + "\n  shots_failed: " + std::to_string(t.shots_failed) + "\n  skipped: [";
   for (std::size_t i = 0; i < t.skipped.size(); ++i) s += (i ? ", " : "") + quoted(t.skipped[i]);
   s += "]\n  stops:\n";
@@ -112,6 +112,7 @@ RobotCheckpoint parse(const io::CheckedYaml& y) {
   c.tour.shot = static_cast<std::size_t>(count(t, "shot"));
   c.tour.stats.stops_reached = count(t, "stops_reached");
   c.tour.stats.stops_skipped = count(t, "stops_skipped");
+  c.tour.stats.stops_moved = count(t, "stops_moved");
   c.tour.stats.shots_taken = count(t, "shots_taken");
   c.tour.stats.shots_failed = count(t, "shots_failed");
   c.tour.stats.skipped = t.strings("skipped");

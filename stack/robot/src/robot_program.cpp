@@ -270,6 +270,11 @@ void RobotProgram::capture_scan() {
   io_.camera->request_capture();
 }
 
+std::optional<Eigen::Vector2d> RobotProgram::standable_near(const Eigen::Vector2d& p_m, double max_m) const {
+  if (!global_.has_map()) return p_m;
+  return costmap::nearest_standable(global_.inflated(), p_m, max_m, 128);
+}
+
 std::string RobotProgram::navigation_message() const {
   return std::string(navigation::to_string(navigator_.failure())) + (navigator_.message().empty() ? "" : ": " + navigator_.message());
 }

@@ -32,6 +32,18 @@ ScanTour::ScanTour(std::vector<ScanStop> stops, double settle_s, const TourProgr
   stats_.stops = static_cast<int>(stops_.size());
 }
 
+bool ScanTour::move_if_occupied(RobotActions& robot) {
+  if (moves_ >= kMaxStopMoves) return false;
+  const std::optional<Eigen::Vector2d> here = robot.standable_near(at_m_, 0.0);
+  if (here && (*here - at_m_).norm() < 1e-9) return false;  // free where it is
+  // From the planned place again: the map may have grown since the last move.
+  const std::optional<Eigen::Vector2d> near = robot.standable_near(stops_[stop_].position_m, kMaxStopShift_m);
+  if (!near || (*near - at_m_).norm() < 1e-9) return false;
+  at_m_ = *near;
+  if (moves_++ == 0) ++stats_.stops_moved;
+  return true;
+}
+
 void ScanTour::next_stop() {
   ++stop_;
   shot_ = 0;
@@ -44,20 +56,34 @@ void ScanTour::step(RobotActions& robot) {
   const ScanStop& stop = stops_[stop_];
   const ScanShot& shot = stop.shots[shot_];
   switch (phase_) {
-    case Phase::kStart:
-      robot.navigate_to({{stop.position_m.x(), stop.position_m.y(), shot.base_yaw_rad}, true});
+    case Phase::kStart: {
+      at_m_ = stop.position_m;
+      moves_ = 0;
+      move_if_occupied(robot);
+      robot.navigate_to({{at_m_.x(), at_m_.y(), shot.base_yaw_rad}, true});
       phase_ = Phase::kDrive;
       break;
+    }
     case Phase::kDrive:
     case Phase::kTurn: {
       const NavStatus s = robot.navigation_status();
-      if (s == NavStatus::kActive) break;
+      if (s == NavStatus::kActive) {
+        // The place turned out occupied on the way (the depth camera saw a
+        // desk top): go beside it now, rather than creep towards it.
+        if (phase_ == Phase::kDrive && move_if_occupied(robot)) robot.navigate_to({{at_m_.x(), at_m_.y(), shot.base_yaw_rad}, true});
+        break;
+      }
       if (s == NavStatus::kSucceeded) {
         // (A tour resumed in the middle of a stop reached it before.)
         if (phase_ == Phase::kDrive && shot_ == 0) ++stats_.stops_reached;
         robot.point_camera(shot.pan_rad, shot.tilt_rad);
         settle_from_s_ = robot.now();
         phase_ = Phase::kAim;
+      } else if (phase_ == Phase::kDrive && s == NavStatus::kFailed && robot.navigation_failure() == navigation::NavFailure::kGoalOccupied &&
+                 move_if_occupied(robot)) {
+        // The map showed the place occupied only on the way (the depth
+        // camera saw the desk top): stand beside it.
+        robot.navigate_to({{at_m_.x(), at_m_.y(), shot.base_yaw_rad}, true});
       } else if (phase_ == Phase::kDrive) {
         ++stats_.stops_skipped;
         stats_.skipped.push_back("stop " + std::to_string(stop_) + ": " + robot.navigation_message());
@@ -98,7 +124,7 @@ void ScanTour::step(RobotActions& robot) {
         const ScanShot& next = stop.shots[shot_];
         // A new base heading: turn in place (the navigator aligns at the goal).
         if (std::abs(std::remainder(next.base_yaw_rad - shot.base_yaw_rad, 2.0 * M_PI)) > 1e-3) {
-          robot.navigate_to({{stop.position_m.x(), stop.position_m.y(), next.base_yaw_rad}, true});
+          robot.navigate_to({{at_m_.x(), at_m_.y(), next.base_yaw_rad}, true});
           phase_ = Phase::kTurn;
         } else {
           phase_ = Phase::kAim;

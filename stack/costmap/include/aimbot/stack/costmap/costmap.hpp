@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -59,6 +60,12 @@ class Costmap {
   GridFrame frame_;
   std::vector<std::uint8_t> cells_;
 };
+
+// Where the robot may stand nearest to p_m on an inflated costmap: p_m
+// itself when its cost is below kInscribedObstacle, else the nearest cell
+// centre within max_m whose cost is at most max_cost (known and clear of
+// obstacles by a margin); nullopt when there is none.
+std::optional<Eigen::Vector2d> nearest_standable(const Costmap& inflated, const Eigen::Vector2d& p_m, double max_m, std::uint8_t max_cost);
 
 // A saved or SLAM map as lethal / free / unknown costs: occupancy >=
 // occupied_threshold (percent) lethal, < free_threshold free, else (and -1)

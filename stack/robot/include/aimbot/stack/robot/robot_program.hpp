@@ -85,7 +85,11 @@ class RobotProgram : private RobotActions {
   const Localizer& localizer() const { return localizer_; }
   const navigation::Navigator& navigator() const { return navigator_; }
   navigation::NavStatus navigation_status() const override { return navigator_.status(); }
+  navigation::NavFailure navigation_failure() const override { return navigator_.failure(); }
   std::string navigation_message() const override;
+  // On the global costmap: p_m when free, else the nearest place with a
+  // margin (cost <= 128: about 17 cm beyond the inscribed radius).
+  std::optional<Eigen::Vector2d> standable_near(const Eigen::Vector2d& p_m, double max_m) const override;
   const costmap::GlobalCostmap& global_costmap() const { return global_; }
   const costmap::LocalCostmap& local_costmap() const { return local_; }
   std::size_t scans_saved() const { return scans_saved_; }

@@ -1,10 +1,15 @@
 // The scan tour task: drive to each stop of a scan plan with the navigator,
 // turn the base to each shot's heading, point the pan-tilt unit, wait for it
-// to settle and save a scan. A stop the navigator cannot reach is skipped and
-// counted (its reason kept), and so is a shot whose frame never comes; the
-// tour never waits for ever.
+// to settle and save a scan. A stop whose place is occupied on the robot's
+// costmap (a desk top the LiDAR's map lacks, seen by the depth camera) is
+// moved to the nearest place the robot can stand within kMaxStopShift_m,
+// before driving, on the way, or when the drive ends "goal occupied" (up to
+// kMaxStopMoves times); the shots keep their headings. A stop the navigator cannot reach is skipped and counted
+// (its reason kept), and so is a shot whose frame never comes; the tour never
+// waits for ever.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,7 +42,11 @@ class RobotActions {
   virtual hal::Stamp now() const = 0;
   virtual void navigate_to(const navigation::NavGoal& goal) = 0;
   virtual navigation::NavStatus navigation_status() const = 0;
+  virtual navigation::NavFailure navigation_failure() const = 0;
   virtual std::string navigation_message() const = 0;
+  // Where to stand nearest p_m (map frame) within max_m: p_m itself when it
+  // is free; nullopt when nowhere is.
+  virtual std::optional<Eigen::Vector2d> standable_near(const Eigen::Vector2d& p_m, double max_m) const = 0;
   virtual void point_camera(double pan_rad, double tilt_rad) = 0;
   virtual bool camera_still() const = 0;  // the PTU reached its target and the base stands
   virtual void capture_scan() = 0;        // the next frame is saved as a scan
@@ -46,6 +55,7 @@ class RobotActions {
 
 struct ScanTourStats {
   int stops = 0, stops_reached = 0, stops_skipped = 0, shots_taken = 0;
+  int stops_moved = 0;  // taken from a nearby place (theirs occupied)
   int shots_failed = 0;  // no frame within kCaptureTimeout_s of the request
   std::vector<std::string> skipped;  // "stop i: reason"
 };
@@ -55,6 +65,11 @@ struct TourProgress {
   std::size_t stop = 0, shot = 0;
   ScanTourStats stats;
 };
+
+// How far a stop may move from an occupied place, and how often (each move
+// searches from the planned place again, on the map as it is then).
+inline constexpr double kMaxStopShift_m = 1.0;
+inline constexpr int kMaxStopMoves = 3;
 
 // How long a shot waits for its frame before it is counted as failed.
 inline constexpr double kCaptureTimeout_s = 5.0;
@@ -78,9 +93,13 @@ class ScanTour {
  private:
   enum class Phase { kStart, kDrive, kTurn, kAim, kSettle, kCapture };
   void next_stop();
+  // Moves this stop when its place is occupied; true when it did.
+  bool move_if_occupied(RobotActions& robot);
   std::vector<ScanStop> stops_;
   double settle_s_;
   std::size_t stop_ = 0, shot_ = 0;
+  Eigen::Vector2d at_m_ = Eigen::Vector2d::Zero();  // where this stop is taken from
+  int moves_ = 0;  // of this stop
   Phase phase_ = Phase::kStart;
   hal::Stamp settle_from_s_ = 0.0, capture_from_s_ = 0.0;
   ScanTourStats stats_;
