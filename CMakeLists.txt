@@ -39,6 +39,7 @@ set(AIMBOT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real public
 add_subdirectory(hal)
 add_subdirectory(io)
 add_subdirectory(hal/replay)
+add_subdirectory(hal/real)
 add_subdirectory(sim)
 add_subdirectory(eval)
 add_subdirectory(stack)

@@ -129,6 +129,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/global_planner_tests.cmake)
 aimbot_test(test_navigation test_navigation.cpp)
 target_link_libraries(test_navigation PRIVATE aimbot_stack_navigation)
 
+# The real robot's drivers without hardware (issue 13).
+aimbot_test(test_drivers test_cola_a.cpp test_sick_lms1xx.cpp)
+target_link_libraries(test_drivers PRIVATE aimbot_hal_real)
+
 aimbot_test(test_exploration test_exploration.cpp)
 target_link_libraries(test_exploration PRIVATE aimbot_stack_exploration)
 

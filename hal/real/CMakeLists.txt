@@ -1,0 +1,7 @@
+# The real robot's drivers (issue 13), each behind the HAL's role interfaces.
+# So far the LiDAR: SICK LMS1xx over TCP, CoLa-A.
+add_library(aimbot_hal_real src/cola_a.cpp src/sick_lms1xx.cpp)
+find_package(Threads REQUIRED)
+target_include_directories(aimbot_hal_real PUBLIC include)
+target_link_libraries(aimbot_hal_real PUBLIC aimbot_hal Threads::Threads)
+aimbot_warnings(aimbot_hal_real)
