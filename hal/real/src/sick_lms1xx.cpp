@@ -112,49 +112,36 @@ class Link {
 }  // namespace
 
 SickLms1xx::SickLms1xx(const SickLms1xxConfig& config, const Clock& clock) : config_(config), clock_(clock) {
-  worker_ = std::thread([this] { run(); });
+  worker_.start([this] { run(); });
 }
 
-SickLms1xx::~SickLms1xx() {
-  stop_ = true;
-  worker_.join();
-}
+SickLms1xx::~SickLms1xx() { worker_.stop(); }
 
-std::optional<LaserScan> SickLms1xx::take_scan() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::optional<LaserScan> s = std::move(newest_);
-  newest_.reset();
-  return s;
-}
+std::optional<LaserScan> SickLms1xx::take_scan() { return worker_.take(); }
 
-SickLms1xxStatus SickLms1xx::status() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return status_;
-}
+SickLms1xxStatus SickLms1xx::status() const { return worker_.status(); }
 
 void SickLms1xx::run() {
-  while (!stop_) {
+  while (!worker_.stopping()) {
     int fd = -1;
     try {
       fd = connect_to(config_);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        ++status_.connections;
-      }
+      worker_.update([](SickLms1xxStatus& s) { ++s.connections; });
       session(fd);
     } catch (const ConnectionLost& e) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      status_.streaming = false;
-      if (!stop_) status_.last_error = e.what();
+      const bool stopping = worker_.stopping();
+      worker_.update([&](SickLms1xxStatus& s) {
+        s.streaming = false;
+        if (!stopping) s.last_error = e.what();
+      });
     }
     if (fd >= 0) close(fd);
-    const auto until = SteadyClock::now() + std::chrono::duration<double>(config_.reconnect_period_s);
-    while (!stop_ && SteadyClock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    worker_.pause(config_.reconnect_period_s);
   }
 }
 
 void SickLms1xx::session(int fd) {
-  Link link(fd, stop_);
+  Link link(fd, worker_.stop_flag());
   const double t = config_.reply_timeout_s;
   if (link.ask(command::kLogin, t) != "sAN SetAccessMode 1") throw ConnectionLost("login refused (the password?)");
   link.ask(command::kReadScanConfig, t);
@@ -166,33 +153,32 @@ void SickLms1xx::session(int fd) {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   link.ask(command::kSubscribeScans, t);
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    status_.streaming = true;
-  }
+  worker_.update([](SickLms1xxStatus& s) { s.streaming = true; });
   ScanSequence sequence;
-  while (!stop_) {
+  while (!worker_.stopping()) {
     std::string body;
     try {
       body = link.next(t);
     } catch (const ConnectionLost&) {
-      if (stop_) break;
+      if (worker_.stopping()) break;
       throw;
     }
     if (body.find("LMDscandata") == std::string::npos || body.rfind("sSN", 0) != 0) continue;  // a late reply
     const Stamp stamp = clock_.now();
-    std::lock_guard<std::mutex> lock(mutex_);
     try {
       const ScanTelegram scan = parse_scan_telegram(body);
-      const ScanSequence::Step step = sequence.add(scan.scan_counter);
-      status_.repeats = sequence.repeats();
-      status_.lost = sequence.lost();
-      if (step == ScanSequence::Step::kRepeat) continue;
-      newest_ = to_laser_scan(scan, stamp);
-      ++status_.scans;
+      const bool repeat = sequence.add(scan.scan_counter) == ScanSequence::Step::kRepeat;
+      if (!repeat) worker_.publish(to_laser_scan(scan, stamp));
+      worker_.update([&](SickLms1xxStatus& s) {
+        s.repeats = sequence.repeats();
+        s.lost = sequence.lost();
+        if (!repeat) ++s.scans;
+      });
     } catch (const TelegramError& e) {
-      ++status_.malformed;
-      status_.last_error = e.what();
+      worker_.update([&](SickLms1xxStatus& s) {
+        ++s.malformed;
+        s.last_error = e.what();
+      });
     }
   }
   try {

@@ -13,16 +13,13 @@
 // (the robot's) at the moment the telegram was complete.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
-#include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "aimbot/hal/interfaces.hpp"
 #include "aimbot/hal/real/cola_a.hpp"
+#include "aimbot/hal/real/device_worker.hpp"
 
 namespace aimbot::hal::real {
 
@@ -57,11 +54,7 @@ class SickLms1xx : public LaserScanner {
   void session(int fd);
   SickLms1xxConfig config_;
   const Clock& clock_;
-  mutable std::mutex mutex_;
-  std::optional<LaserScan> newest_;
-  SickLms1xxStatus status_;
-  std::atomic<bool> stop_{false};
-  std::thread worker_;
+  DeviceWorker<LaserScan, SickLms1xxStatus> worker_;  // last: stopped first
 };
 
 }  // namespace aimbot::hal::real
