@@ -130,7 +130,7 @@ aimbot_test(test_navigation test_navigation.cpp)
 target_link_libraries(test_navigation PRIVATE aimbot_stack_navigation)
 
 # The real robot's drivers without hardware (issue 13).
-aimbot_test(test_drivers test_cola_a.cpp test_sick_lms1xx.cpp test_microstrain_gx1.cpp test_smartmotor_drive.cpp test_pwm_pan_tilt.cpp)
+aimbot_test(test_drivers test_cola_a.cpp test_sick_lms1xx.cpp test_microstrain_gx1.cpp test_smartmotor_drive.cpp test_pwm_pan_tilt.cpp test_openni2_camera.cpp)
 target_link_libraries(test_drivers PRIVATE aimbot_hal_real)
 
 aimbot_test(test_exploration test_exploration.cpp)

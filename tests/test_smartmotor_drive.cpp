@@ -142,6 +142,8 @@ TEST(SmartMotorDrive, DrivesBothMotorsReadsTicksAndTheWatchdogStopsThem) {
     EXPECT_EQ(base.status().watchdog_stops, 1u);
     EXPECT_TRUE(base.status().stopped);
   }
+  // (The emulator reads the pty in its own time.)
+  for (int i = 0; i < 100 && motors.motor(1).stops < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_GE(motors.motor(1).stops, 2) << "and the destructor stops them again";
 }
 
