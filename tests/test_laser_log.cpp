@@ -132,6 +132,10 @@ TEST(CarmenLog, BadLinesNameFileAndLine) {
   EXPECT_NE(carmen_error(head + "FLASER\n", 3).find("no beam count"), std::string::npos);
   EXPECT_NE(carmen_error(head + "FLASER 2 1 2 nan 2.0 0.5 1.1 2.1 0.6 1000.25 host 0.25\n", 3).find("not finite"),
             std::string::npos);
+  // A pose jumping to 1e9 m is a corrupt line, not a place (issue 14: it
+  // overflowed the SLAM grid's cell index).
+  EXPECT_NE(carmen_error(head + "FLASER 2 1 2 1e9 2.0 0.5 1.1 2.1 0.6 1000.25 host 0.25\n", 3).find("beyond 1000 km"), std::string::npos);
+  EXPECT_NE(carmen_error(head + "ODOM 1 -2e9 3 0 0 0 1000.0 host 0.5\n", 3).find("beyond 1000 km"), std::string::npos);
   EXPECT_NE(carmen_error(head + "FLASER 2 1 2 1.0 2.0 0.5 1.1 2.1 0.6 inf host 0.25\n", 3).find("ipc_timestamp"),
             std::string::npos);
   EXPECT_NE(carmen_error(head + "ODOM 1 2 3 0 0 0 1000.0 host\n", 3).find("ODOM needs 10 fields"), std::string::npos);

@@ -10,6 +10,7 @@
 #include "aimbot/hal/pose2.hpp"
 #include "aimbot/sim/sensors.hpp"
 #include "aimbot/sim/world.hpp"
+#include "aimbot/stack/probability_grid.hpp"
 #include "aimbot/stack/scan_graph.hpp"
 #include "test_util.hpp"
 
@@ -119,6 +120,22 @@ TEST(ScanGraph, CorridorKeepsTheGivenAdvanceAlongItsAxis) {
   for (const auto& p : refined) across = std::max(across, std::abs(p.y_m));
   EXPECT_LT(across, 0.006);
   EXPECT_NEAR(refined.back().x_m, initial.back().x_m, 0.02);
+}
+
+// Issue 14: a pose gone wild (1e9 m, NaN) must neither overflow the cell
+// index nor take the memory: the scan is refused and the grid stays as it was.
+TEST(ProbabilityGridBounds, AScanFarAwayOrNotFiniteIsRefusedNotInserted) {
+  ProbabilityGrid grid(0.05);
+  ASSERT_TRUE(grid.insert({0, 0}, {{1, 0}, {0, 1}}));
+  const hal::OccupancyGrid before = grid.to_occupancy_grid();
+  EXPECT_FALSE(grid.insert({1e9, 0}, {{1e9 + 1, 0}}));
+  EXPECT_FALSE(grid.insert({0, 0}, {{1e9, 0}}));
+  EXPECT_FALSE(grid.insert({0, 0}, {{std::nan(""), 0}}));
+  EXPECT_FALSE(grid.insert({0, 0}, {{5e5, 5e5}})) << "within the coordinate bound, but the grid would be 1e14 cells";
+  const hal::OccupancyGrid after = grid.to_occupancy_grid();
+  EXPECT_EQ(after.width, before.width);
+  EXPECT_EQ(after.cells, before.cells);
+  EXPECT_TRUE(grid.insert({0, 0}, {{2, 2}}));
 }
 
 TEST(ScanGraph, InvalidScansAreCountedNotFatal) {

@@ -128,7 +128,10 @@ struct LineParser {
     return v;
   }
   hal::Pose2 pose(const std::vector<std::string_view>& f, std::size_t at, const char* name) const {
-    return hal::Pose2{finite(f[at], name), finite(f[at + 1], name), hal::wrap_angle(finite(f[at + 2], name))};
+    const hal::Pose2 p{finite(f[at], name), finite(f[at + 1], name), hal::wrap_angle(finite(f[at + 2], name))};
+    if (std::abs(p.x_m) > kMaxLogPositionM || std::abs(p.y_m) > kMaxLogPositionM)
+      throw error(std::string(name) + " (" + std::string(f[at]) + ", " + std::string(f[at + 1]) + ") is beyond 1000 km: a corrupt line");
+    return p;
   }
 };
 

@@ -190,6 +190,8 @@ void add_odom(const std::string& path, const std::string& topic, std::size_t ind
   if (!std::isfinite(o.stamp) || !std::isfinite(o.pose.x_m) || !std::isfinite(o.pose.y_m) ||
       !std::isfinite(o.pose.yaw_rad))
     throw input_error(path, where(topic, index), "non-finite stamp or pose");
+  if (std::abs(o.pose.x_m) > kMaxLogPositionM || std::abs(o.pose.y_m) > kMaxLogPositionM)
+    throw input_error(path, where(topic, index), "odometry position beyond 1000 km: a corrupt message");
   log.odometry.push_back(o);
 }
 

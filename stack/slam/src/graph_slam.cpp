@@ -184,8 +184,9 @@ void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, cons
   for (int idx : active_) {
     Submap& sm = *submaps_[static_cast<std::size_t>(idx)];
     const hal::Pose2 T_anchor_scan = between(node_pose(sm.anchor), T_map_scan);
-    sm.grid.insert(Eigen::Vector2d(T_anchor_scan.x_m, T_anchor_scan.y_m), transformed(T_anchor_scan, rec.points),
-                   transformed(T_anchor_scan, rec.no_returns));
+    if (!sm.grid.insert(Eigen::Vector2d(T_anchor_scan.x_m, T_anchor_scan.y_m), transformed(T_anchor_scan, rec.points),
+                        transformed(T_anchor_scan, rec.no_returns)))
+      ++stats_.grid_refused;
     sm.keyframes++;
     sm.nodes.push_back(node);
     sm.centre_sum += Eigen::Vector2d(T_anchor_scan.x_m, T_anchor_scan.y_m);

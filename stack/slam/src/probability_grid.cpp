@@ -73,16 +73,29 @@ void ProbabilityGrid::add(int ix, int iy, float delta) {
   observed_[i] = 1;
 }
 
-void ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& hits,
+bool ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& hits,
                              const std::vector<Eigen::Vector2d>& no_return_ends) {
+  const auto sane = [](const Eigen::Vector2d& p) {
+    return std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= kMaxCoordinateM && std::abs(p.y()) <= kMaxCoordinateM;
+  };
+  if (!sane(origin)) return false;
   // Grow once to the scan's bounding box.
   Eigen::Vector2i lo = cell_of(origin), hi = lo;
   for (const auto* list : {&hits, &no_return_ends})
     for (const auto& p : *list) {
+      if (!sane(p)) return false;
       const Eigen::Vector2i c = cell_of(p);
       lo = lo.cwiseMin(c);
       hi = hi.cwiseMax(c);
     }
+  // The grid it would grow to (the scan's box, the grid's, and grow_to's
+  // margin) must stay within the cell budget.
+  Eigen::Vector2i all_lo = lo, all_hi = hi;
+  if (width_ > 0) {
+    all_lo = all_lo.cwiseMin(Eigen::Vector2i(x0_, y0_));
+    all_hi = all_hi.cwiseMax(Eigen::Vector2i(x0_ + width_ - 1, y0_ + height_ - 1));
+  }
+  if (static_cast<long long>(all_hi.x() - all_lo.x() + 129) * static_cast<long long>(all_hi.y() - all_lo.y() + 129) > kMaxCells) return false;
   grow_to(lo.x(), lo.y());
   grow_to(hi.x(), hi.y());
   ++scan_counter_;
@@ -121,6 +134,7 @@ void ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Ei
     const Eigen::Vector2i c = cell_of(p);
     add(c.x(), c.y(), update_.miss_log_odds);
   }
+  return true;
 }
 
 hal::OccupancyGrid ProbabilityGrid::to_occupancy_grid() const {

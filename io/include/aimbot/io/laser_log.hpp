@@ -28,6 +28,10 @@ struct StampedPose2 {
   hal::Pose2 pose;
 };
 
+// No robot's log holds a pose this far from its origin: a larger one is a
+// corrupt record (InputError naming the line or message), not a place.
+inline constexpr double kMaxLogPositionM = 1e6;
+
 struct LaserLogRecord {
   hal::LaserScan scan;
   // Wheel odometry of the robot (base frame in the odometry frame) at

@@ -80,6 +80,7 @@ struct GraphSlamOptions {
 struct GraphSlamStats {
   std::size_t scans = 0, skipped_scans = 0, keyframes = 0, submaps = 0;
   std::size_t local_fallbacks = 0, loop_searches = 0, loop_closures = 0, loop_rejected = 0, optimizations = 0;
+  std::size_t grid_refused = 0;  // keyframe insertions a submap refused (a pose gone wild)
   ScanGraphStats scan_graph;  // zero when refine_scan_graph is off
 };
 

@@ -29,8 +29,13 @@ class ProbabilityGrid {
   // One scan: the cells on each ray from origin to endpoint get a miss, the
   // endpoint's cell a hit. `no_return_ends` are ends of beams that returned
   // nothing (cleared, not marked hit). All points in the grid's frame.
-  void insert(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& hits,
+  // A scan that would grow the grid past kMaxCells, or with a point not
+  // finite or beyond kMaxCoordinateM, is not inserted (false): a pose gone
+  // wild must not take the memory or overflow the cell index.
+  bool insert(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& hits,
               const std::vector<Eigen::Vector2d>& no_return_ends = {});
+  static constexpr double kMaxCoordinateM = 1e6;
+  static constexpr long long kMaxCells = 1LL << 27;  // about 580 m square at 5 cm
 
   double resolution_m() const { return resolution_m_; }
   bool empty() const { return width_ == 0; }
