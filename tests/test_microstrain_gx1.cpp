@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "wall_clock.hpp"
+
 #include "aimbot/hal/real/microstrain_gx1.hpp"
 
 namespace aimbot::hal::real {
@@ -113,10 +115,7 @@ class Gx1Emulator {
   std::thread thread_;
 };
 
-class WallClock : public Clock {
- public:
-  Stamp now() const override { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-};
+using test::WallClock;
 
 int take(MicrostrainGx1& imu, int n, double seconds) {
   int got = 0;

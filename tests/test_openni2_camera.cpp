@@ -7,16 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include "wall_clock.hpp"
+
 #include "aimbot/hal/real/openni2_camera.hpp"
 #include "aimbot/hal/real/serial_port.hpp"
 
 namespace aimbot::hal::real {
 namespace {
 
-class WallClock : public Clock {
- public:
-  Stamp now() const override { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-};
+using test::WallClock;
 
 class FixedPtu : public PanTilt {
  public:

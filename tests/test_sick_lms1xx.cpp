@@ -8,16 +8,15 @@
 
 #include <gtest/gtest.h>
 
+#include "wall_clock.hpp"
+
 #include "aimbot/hal/real/sick_lms1xx.hpp"
 #include "lms_emulator.hpp"
 
 namespace aimbot::hal::real {
 namespace {
 
-class WallClock : public Clock {
- public:
-  Stamp now() const override { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-};
+using test::WallClock;
 
 SickLms1xxConfig local(int port) {
   SickLms1xxConfig c;

@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "wall_clock.hpp"
+
 #include "aimbot/hal/real/smartmotor_drive.hpp"
 
 namespace aimbot::hal::real {
@@ -100,10 +102,7 @@ class MotorsEmulator {
   std::thread thread_;
 };
 
-class WallClock : public Clock {
- public:
-  Stamp now() const override { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-};
+using test::WallClock;
 
 void drive_for(SmartMotorDrive& base, const Twist2& t, double seconds) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);

@@ -118,6 +118,12 @@ std::vector<CheckedYaml> CheckedYaml::child_list(const std::string& key) const {
   return out;
 }
 
+std::uint64_t CheckedYaml::count(const std::string& key, std::uint64_t max) const {
+  const double v = number(key, 0.0, static_cast<double>(max));
+  if (v != std::floor(v)) throw input_error(file_, where(key), "must be a whole number");
+  return static_cast<std::uint64_t>(v);
+}
+
 double CheckedYaml::number(const std::string& key, double fallback, double min, double max) const {
   if (!has(key)) {
     used_->insert(key);

@@ -55,11 +55,7 @@ std::string state_yaml(const JudgeCheckpoint& c) {
 
 constexpr double kBig = 1e15;
 
-double whole(const io::CheckedYaml& y, const std::string& key) {
-  const double v = y.number(key, 0.0, kBig);
-  if (v != std::floor(v)) throw input_error(y.file(), y.where(key), "must be a whole number");
-  return v;
-}
+double whole(const io::CheckedYaml& y, const std::string& key) { return static_cast<double>(y.count(key, std::uint64_t{1} << 50)); }
 
 void parse_state(const io::CheckedYaml& y, JudgeCheckpoint& c) {
   c.sequence = static_cast<int>(std::min(whole(y, "sequence"), 1e9));

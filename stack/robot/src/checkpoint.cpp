@@ -74,12 +74,7 @@ std::vector<exploration::FrontierNote> read_notes(const io::CheckedYaml& y, cons
 constexpr double kBig = 1e9;
 constexpr int kMaxCount = std::numeric_limits<int>::max();
 
-// A required count.
-int count(const io::CheckedYaml& y, const std::string& key) {
-  const double v = y.number(key, 0.0, kMaxCount);
-  if (v != std::floor(v)) throw input_error(y.file(), y.where(key), "must be a whole number");
-  return static_cast<int>(v);
-}
+int count(const io::CheckedYaml& y, const std::string& key) { return static_cast<int>(y.count(key, kMaxCount)); }
 
 RobotCheckpoint parse(const io::CheckedYaml& y) {
   RobotCheckpoint c;
@@ -88,9 +83,7 @@ RobotCheckpoint parse(const io::CheckedYaml& y) {
   if (c.sequence < 1) throw input_error(y.file(), y.where("sequence"), "must be at least 1");
   c.resumes = count(y, "resumes");
   c.scans_saved = static_cast<std::size_t>(count(y, "scans_saved"));
-  const double log_bytes = y.number("log_bytes", 0.0, 1e15);
-  if (log_bytes != std::floor(log_bytes)) throw input_error(y.file(), y.where("log_bytes"), "must be a whole number");
-  c.log_bytes = static_cast<std::uint64_t>(log_bytes);
+  c.log_bytes = y.count("log_bytes", std::uint64_t{1} << 50);
   if (!y.has("exploring")) throw input_error(y.file(), "exploring", "missing");
   c.exploring = y.boolean("exploring", false);
   const io::CheckedYaml p = y.child("T_map_base");

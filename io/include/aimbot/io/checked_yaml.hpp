@@ -5,6 +5,7 @@
 #pragma once
 
 // The YAML library stays in checked_yaml.cpp: callers see only this class.
+#include <cstdint>
 #include <initializer_list>
 #include <memory>
 #include <set>
@@ -30,6 +31,8 @@ class CheckedYaml {
   double number(const std::string& key, double fallback, double min, double max) const;
   double number(const std::string& key, double min, double max) const;  // required
   int integer(const std::string& key, int fallback, int min, int max) const;
+  // A required whole number in [0, max] (counts, byte offsets, steps).
+  std::uint64_t count(const std::string& key, std::uint64_t max) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key, const std::string& fallback) const;
   std::string string(const std::string& key) const;  // required
