@@ -37,7 +37,7 @@ aimbot_test(test_sim
 )
 target_link_libraries(test_sim PRIVATE aimbot_sim aimbot_io aimbot_stack_odometry)
 
-aimbot_test(test_tools test_scenarios.cpp test_cli.cpp test_progress.cpp test_sweep.cpp test_yardstick.cpp test_resume.cpp)
+aimbot_test(test_tools test_scenarios.cpp test_cli.cpp test_fuzz_regressions.cpp test_progress.cpp test_sweep.cpp test_yardstick.cpp test_resume.cpp)
 target_link_libraries(test_tools PRIVATE aimbot_tools nlohmann_json::nlohmann_json)
 target_compile_definitions(test_tools PRIVATE AIMBOT_EXE="$<TARGET_FILE:aimbot>")
 add_dependencies(test_tools aimbot)

@@ -1,6 +1,8 @@
 // Point-cloud files: PLY/PCD round trips, the simulator's PCD layout,
 // non-finite points dropped and counted, and malformed files rejected with
-// one message naming the file and the header key or line.
+// one message naming the file and the header key or line; the fuzzer's
+// cases (header counts claiming gigabytes, endless skips, non-regular files,
+// non-finite viewpoints) refused quickly.
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -10,6 +12,9 @@
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/cloud_io.hpp"
+#include "aimbot/io/scan_folder.hpp"
+#include "aimbot/io/stanford_conf.hpp"
+#include "non_regular_files.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -141,9 +146,10 @@ TEST(CloudIo, MalformedFilesNameFileAndKeyOrLine) {
   expect_error(write_file(d + "/comp.pcd", head + "WIDTH 1\nPOINTS 1\nDATA binary_compressed\n"), {"DATA", "binary_compressed"});
   expect_error(write_file(d + "/nodata.pcd", head + "WIDTH 1\nPOINTS 1\n"), {"DATA"});
   expect_error(write_file(d + "/noxyz.pcd", "FIELDS x y rgb\nSIZE 4 4 4\nTYPE F F U\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n"), {"FIELDS", "x, y and z"});
-  expect_error(write_file(d + "/vals.pcd", head + "WIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n1 2\n"), {"line 10", "2 values"});
+  // Blank lines pad the next two past the byte-count check (2 bytes a value), to reach the per-line checks.
+  expect_error(write_file(d + "/vals.pcd", head + "WIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n1 2\n\n\n"), {"line 10", "2 values"});
   expect_error(write_file(d + "/num.pcd", head + "WIDTH 1\nPOINTS 1\nDATA ascii\n1 zwei 3\n"), {"line 9", "zwei"});
-  expect_error(write_file(d + "/short.pcd", head + "WIDTH 3\nPOINTS 3\nDATA ascii\n1 2 3\n"), {"truncated", "1 of 3"});
+  expect_error(write_file(d + "/short.pcd", head + "WIDTH 3\nPOINTS 3\nDATA ascii\n1 2 3\n" + std::string(12, '\n')), {"truncated", "1 of 3"});
   expect_error(write_file(d + "/trunc.pcd", head + "WIDTH 2\nPOINTS 2\nDATA binary\n0123456789"), {"DATA binary", "truncated"});
   expect_error(write_file(d + "/vp.pcd", head + "WIDTH 1\nVIEWPOINT 0 0 0 1\nPOINTS 1\nDATA ascii\n1 2 3\n"), {"VIEWPOINT", "7 values"});
   const std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n";
@@ -154,7 +160,7 @@ TEST(CloudIo, MalformedFilesNameFileAndKeyOrLine) {
   expect_error(write_file(d + "/kw.ply", "ply\nformat ascii 1.0\nelemnt vertex 1\nend_header\n"), {"line 3", "elemnt"});
   expect_error(write_file(d + "/tr.ply", ply + "end_header\n" + std::string(12, '\0')), {"element vertex", "truncated"});
   expect_error(write_file(d + "/few.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                                          "property float z\nend_header\n1 2\n"), {"line 8", "want 3 numbers"});
+                                          "property float z\nend_header\n1 2   \n"), {"line 8", "want 3 numbers"});
   expect_error(write_file(d + "/novert.ply", "ply\nformat ascii 1.0\nelement face 0\nend_header\n"), {"element vertex", "missing"});
   expect_error(write_file(d + "/c.xyz", "1 2 3\n"), {"extension"});
   expect_error(d + "/missing.pcd", {"not found"});
@@ -170,6 +176,94 @@ TEST(CloudIo, ReadsTheRealBunnyFiles) {
   EXPECT_EQ(pcd.cloud.size(), 397u);
   EXPECT_TRUE(pcd.cloud.has_normals());
   EXPECT_FALSE(pcd.has_viewpoint);  // VIEWPOINT 0 0 0 1 0 0 0
+}
+
+// A few header bytes must not make the reader allocate (or loop) for what
+// they claim: every count is checked against the ceiling and the file first.
+TEST(CloudIo, HeaderCountsAreCheckedBeforeAllocating) {
+  const std::string d = aimbot::test::temp_dir("counts");
+  using aimbot::test::write_file;
+  const std::string xyz = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
+  const std::string one_point(12, '\0');
+  expect_error(write_file(d + "/p.pcd", xyz + "WIDTH 2000000000\nHEIGHT 1\nPOINTS 2000000000\nDATA binary\n" + one_point), {"POINTS", "200000000"});
+  expect_error(write_file(d + "/w.pcd", xyz + "WIDTH 2000000000\nHEIGHT 1\nDATA binary\n" + one_point), {"WIDTH * HEIGHT"});
+  expect_error(write_file(d + "/wh.pcd", xyz + "WIDTH 4294967296\nHEIGHT 4294967296\nPOINTS 0\nDATA binary\n"), {"WIDTH * HEIGHT"});
+  expect_error(write_file(d + "/neg.pcd", xyz + "WIDTH 1\nPOINTS -5\nDATA ascii\n1 2 3\n"), {"POINTS", "negative"});
+  expect_error(write_file(d + "/pb.pcd", xyz + "WIDTH 100000000\nHEIGHT 1\nPOINTS 100000000\nDATA binary\n" + one_point), {"POINTS (DATA binary)", "truncated"});
+  expect_error(write_file(d + "/pa.pcd", xyz + "WIDTH 100000000\nHEIGHT 1\nPOINTS 100000000\nDATA ascii\n1 2 3\n"), {"POINTS (DATA ascii)", "truncated"});
+  expect_error(write_file(d + "/c.pcd", xyz + "COUNT 1 1 1000000000\nWIDTH 1\nPOINTS 1\nDATA binary\n" + one_point), {"COUNT", "'z'", "1000000000"});
+  expect_error(write_file(d + "/cs.pcd", "FIELDS x y z a b\nSIZE 4 4 4 4 4\nTYPE F F F F F\nCOUNT 1 1 1 60000 60000\nWIDTH 0\nPOINTS 0\nDATA binary\n"), {"COUNT", "120003"});
+  const std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex ";
+  const std::string props = "\nproperty float x\nproperty float y\nproperty float z\nend_header\n" + one_point;
+  for (const char* n : {"4294967295", "18446744073709551615"})
+    expect_error(write_file(d + "/v" + std::string(n).substr(0, 3) + ".ply", ply + n + props), {"element vertex", n});
+  expect_error(write_file(d + "/v64.ply", ply + "18446744073709551616" + props), {"element vertex (line 3)", "below 2^64"});
+  expect_error(write_file(d + "/vb.ply", ply + "100000000" + props), {"element vertex", "truncated"});
+  expect_error(write_file(d + "/va.ply", "ply\nformat ascii 1.0\nelement vertex 100000000" + props.substr(0, props.size() - 12) + "1 2 3\n"),
+               {"element vertex", "truncated"});
+}
+
+TEST(CloudIo, PlyElementsBeforeVertexAreSkippedWithinTheFile) {
+  const std::string d = aimbot::test::temp_dir("skip");
+  using aimbot::test::write_file;
+  const std::string vertex = "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  // Skipping works: one face line, then the vertex.
+  const auto ok = read_cloud(write_file(d + "/ok.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int i\n" + vertex + "3 0 1 2\n1 2 3\n"));
+  ASSERT_EQ(ok.cloud.size(), 1u);
+  EXPECT_EQ(ok.cloud.points[0], Eigen::Vector3f(1, 2, 3));
+  // 9.2e18 ASCII records looped for ever; in binary, count * 4 bytes wrapped
+  // round and the vertices were read 4 bytes early.
+  expect_error(write_file(d + "/a.ply", "ply\nformat ascii 1.0\nelement face 9200000000000000000\nproperty int i\n" + vertex + "1 2 3\n"),
+               {"element face", "9200000000000000000"});
+  expect_error(write_file(d + "/b.ply", "ply\nformat binary_little_endian 1.0\nelement face 4611686018427387903\nproperty int i\n" +
+                                            vertex + std::string(16, '\0')), {"element face", "truncated"});
+  expect_error(write_file(d + "/c.ply", "ply\nformat binary_little_endian 1.0\nelement face 2\nproperty int i\n" + vertex +
+                                            std::string(16, '\0')), {"element vertex", "truncated"});
+  expect_error(write_file(d + "/t.ply", "ply\nformat ascii 1.0\nelement face 3\nproperty int i\n" + vertex + "7\n"),
+               {"element face", "truncated"});
+}
+
+TEST(CloudIo, ViewpointMustBeAFinitePoseNanPointsAreDropped) {
+  const std::string d = aimbot::test::temp_dir("vp");
+  const std::string head = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nVIEWPOINT ";
+  const std::string tail = "\nPOINTS 1\nDATA ascii\n1 2 3\n";
+  const std::pair<const char*, const char*> bad[] = {
+      {"nan 0 0 1 0 0 0", "tx is not finite"},    {"0 0 0 1 inf 0 0", "qx is not finite"},
+      {"1e308 0 0 1 0 0 0", "beyond 1000 km"},    {"0 2e6 0 1 0 0 0", "beyond 1000 km"},
+      {"0 0 0 0 0 0 0", "quaternion norm"},       {"0 0 0 1 1 0 0", "quaternion norm"},
+      {"0 0 0 1e999 0 0 0", "qw is not finite"}};
+  int k = 0;
+  for (const auto& [vp, what] : bad)
+    expect_error(aimbot::test::write_file(d + "/" + std::to_string(k++) + ".pcd", head + vp + tail), {"VIEWPOINT (line 5)", what});
+  // Within 1% of unit norm: normalised.
+  const auto f = read_cloud(aimbot::test::write_file(d + "/near.pcd", head + "1 2 3 0 0 0 1.005" + tail));
+  EXPECT_TRUE(f.has_viewpoint);
+  EXPECT_NEAR(Eigen::Quaterniond(f.viewpoint.linear()).norm(), 1.0, 1e-12);
+  // A NaN point is "no return" (organised clouds), dropped and counted, not an error.
+  const float nan_point[3] = {NAN, NAN, NAN};
+  std::string bytes = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n";
+  bytes.append(reinterpret_cast<const char*>(nan_point), sizeof nan_point);
+  const auto n = read_cloud(aimbot::test::write_file(d + "/nan.pcd", bytes));
+  EXPECT_TRUE(n.cloud.empty());
+  EXPECT_EQ(n.dropped_non_finite, 1u);
+}
+
+TEST(CloudIo, NonRegularFilesAreRefusedQuickly) {
+  const std::string d = aimbot::test::temp_dir("nonregular");
+  for (const char* name : {"x.pcd", "x.ply"})
+    aimbot::test::expect_non_regular_refused(d + "/" + name, name, [](const std::string& p) { read_cloud(p); });
+  aimbot::test::expect_non_regular_refused(d + "/conf", "bun.conf", [](const std::string& p) { aimbot::io::read_stanford_conf(p); });
+  EXPECT_TRUE(aimbot::io::read_stanford_conf(d + "/missing.conf").empty());  // documented: missing = no poses
+  // A scan folder: a FIFO under a scan's name is refused, not skipped; a
+  // folder path that is a symlink loop is an InputError, not a filesystem_error.
+  const std::string scans = aimbot::test::temp_dir("scans");
+  aimbot::io::write_scan(scans, 1767225600.5, sample_cloud(true, false), Eigen::Isometry3d::Identity());
+  const std::string fifo = scans + "/pc_20260101T000001.000000Z.pcd";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string msg = aimbot::test::quick_input_error([&] { aimbot::io::read_scan_folder(scans); }, fifo);
+  EXPECT_NE(msg.find(fifo), std::string::npos) << msg;
+  std::filesystem::create_symlink(d + "/loop", d + "/loop");
+  EXPECT_NE(aimbot::test::quick_input_error([&] { aimbot::io::read_scan_folder(d + "/loop"); }).find(d + "/loop"), std::string::npos);
 }
 
 }  // namespace

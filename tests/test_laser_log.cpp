@@ -2,6 +2,7 @@
 // file and line, and the real benchmark logs when present. Bags: test_rosbag_log.cpp.
 #include <gtest/gtest.h>
 
+#include "non_regular_files.hpp"
 #include "test_util.hpp"
 #include <unistd.h>
 
@@ -149,8 +150,26 @@ TEST(CarmenLog, MissingFileIsInputError) {
     aimbot::io::read_carmen_log(path);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot open", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": CARMEN log not found", 0), 0u) << e.what();
   }
+}
+
+// /dev/zero as a log spun for ever, a FIFO blocked in open: refused before
+// opening, as are folders, symlink loops and over-long names, .gz or not.
+TEST(CarmenLog, NonRegularFilesAreRefusedQuickly) {
+  for (const char* name : {"x.clf", "x.log.gz"})
+    aimbot::test::expect_non_regular_refused(scratch(name).string() + ".d", name,
+                                             [](const std::string& p) { aimbot::io::read_carmen_log(p); });
+  aimbot::test::expect_non_regular_refused(scratch("laser").string(), "x.log",
+                                           [](const std::string& p) { aimbot::io::read_laser_log(p); });
+}
+
+// A regular file that is not text: a NUL byte was silently cut out of the
+// line, and a line without end grew without bound (a gzip bomb, or zeros).
+TEST(CarmenLog, NulBytesAndEndlessLinesAreErrors) {
+  EXPECT_NE(carmen_error("ODOM 1 2 3 0 0 0 1000.0 host 0.5\nODOM 1 2" + std::string(1, '\0') + " 3 0 0 0 1000.0 host 0.5\n", 2).find("NUL byte"),
+            std::string::npos);
+  EXPECT_NE(carmen_error(std::string(std::size_t{17} << 20, '1'), 1).find("longer than"), std::string::npos);
 }
 
 #ifdef AIMBOT_TEST_HAVE_ZLIB

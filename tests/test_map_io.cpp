@@ -1,6 +1,9 @@
-// map_server / map_saver map files: round trip, pixel conventions, errors.
+// map_server / map_saver map files: round trip, pixel conventions, errors;
+// the fuzzer's cases (sizes claiming gigabytes, absurd resolutions,
+// non-regular files) refused quickly.
 #include <gtest/gtest.h>
 
+#include "non_regular_files.hpp"
 #include "test_util.hpp"
 #include <unistd.h>
 
@@ -172,7 +175,7 @@ TEST(MapIo, BadValuesNameTheirKey) {
     EXPECT_NE(msg.find("b.yaml: " + c.key + ":"), std::string::npos) << c.yaml << " -> " << msg;
   }
   write_text(dir / "p.yaml", std::string("image: nothere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n") + kYamlTail);
-  EXPECT_NE(read_map_error(dir / "p.yaml").find("nothere.pgm: cannot open"), std::string::npos);
+  EXPECT_NE(read_map_error(dir / "p.yaml").find("nothere.pgm: map image not found"), std::string::npos);
   write_text(dir / "s.yaml", "image: t.pgm\nresolution: [0.05\n");
   EXPECT_NE(read_map_error(dir / "s.yaml").find("s.yaml: line "), std::string::npos);
 }
@@ -192,4 +195,47 @@ TEST(MapIo, ReadsRealWillowGarageMap) {
   EXPECT_EQ(unknown, 234377);
   EXPECT_EQ(free, 109207);
   EXPECT_EQ(occupied, 544);
+}
+
+TEST(MapIo, ImageSizeIsCheckedBeforeAllocating) {
+  const fs::path dir = scratch_dir();
+  write_text(dir / "m.yaml", std::string("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n") + kYamlTail);
+  struct Case {
+    std::string pgm, expect;
+  } cases[] = {
+      {"P5\n65536 65536\n255\n" + std::string(16, '\0'), "m.pgm: line 2: width * height = 65536 * 65536"},
+      {"P5\n16384 16384\n255\n" + std::string(16, '\0'), "m.pgm: pixel data: truncated: expected 268435456 bytes, got 16"},
+      {"P5\n100 100\n65535\n" + std::string(10000, '\0'), "m.pgm: pixel data: truncated: expected 20000 bytes"},
+      {"P2\n16384 16384\n255\n0 0 0 0\n", "m.pgm: pixel data: truncated: 268435456 ASCII pixels need at least"},
+  };
+  for (const Case& c : cases) {
+    write_text(dir / "m.pgm", c.pgm);
+    const std::string msg = aimbot::test::quick_input_error([&] { aimbot::io::read_map((dir / "m.yaml").string()); });
+    EXPECT_NE(msg.find(c.expect), std::string::npos) << msg;
+  }
+}
+
+TEST(MapIo, ResolutionAndOriginMustBeSane) {
+  const fs::path dir = scratch_dir();
+  write_text(dir / "t.pgm", "P5\n1 1\n255\n\xfe");
+  for (const char* res : {"1e-9", "0", "1e3", ".nan", ".inf"}) {
+    write_text(dir / "r.yaml", "image: t.pgm\nresolution: " + std::string(res) + "\norigin: [0, 0, 0]\n" + kYamlTail);
+    EXPECT_NE(read_map_error(dir / "r.yaml").find("r.yaml: resolution: "), std::string::npos) << res;
+  }
+  write_text(dir / "o.yaml", std::string("image: t.pgm\nresolution: 0.05\norigin: [1e300, 0, 0]\n") + kYamlTail);
+  EXPECT_NE(read_map_error(dir / "o.yaml").find("o.yaml: origin: beyond 1000 km"), std::string::npos);
+  write_text(dir / "ok.yaml", std::string("image: t.pgm\nresolution: 1e-4\norigin: [-1e6, 1e6, 0]\n") + kYamlTail);
+  EXPECT_DOUBLE_EQ(aimbot::io::read_map((dir / "ok.yaml").string()).resolution_m, 1e-4);
+}
+
+TEST(MapIo, NonRegularYamlOrImageIsRefusedQuickly) {
+  const fs::path dir = scratch_dir();
+  aimbot::test::expect_non_regular_refused((dir / "yaml").string(), "m.yaml",
+                                           [](const std::string& p) { aimbot::io::read_map(p); });
+  // The image the YAML names: each kind under the name the YAML gives.
+  for (const auto& [kind, image] : aimbot::test::make_non_regular_paths((dir / "image").string(), "m.pgm")) {
+    write_text(dir / "i.yaml", "image: " + image + "\nresolution: 0.05\norigin: [0, 0, 0]\n" + kYamlTail);
+    const std::string msg = aimbot::test::quick_input_error([&] { aimbot::io::read_map((dir / "i.yaml").string()); }, image);
+    EXPECT_NE(msg.find(image + ": map image "), std::string::npos) << kind << ": " << msg;
+  }
 }

@@ -2,6 +2,7 @@
 // corrupt or foreign files giving one-line InputErrors instead of crashes.
 #include <gtest/gtest.h>
 
+#include "non_regular_files.hpp"
 #include "test_util.hpp"
 #include <unistd.h>
 
@@ -142,4 +143,13 @@ TEST(RosbagLog, WrongTopicTypeOrMissingTopicIsInputError) {
     EXPECT_EQ(std::string(e.what()),
               p + ": no sensor_msgs/LaserScan on /base_scan (topics: /odom, /scan, /tf, /tf_static)");
   }
+}
+
+// A FIFO would block the bag's open, /dev/zero be walked for ever: refused
+// before opening, through either entry point.
+TEST(RosbagLog, NonRegularFilesAreRefusedQuickly) {
+  aimbot::test::expect_non_regular_refused(scratch("nonregular").string(), "x.bag",
+                                           [](const std::string& p) { aimbot::io::read_rosbag_log(p); });
+  aimbot::test::expect_non_regular_refused(scratch("dispatch").string(), "x.bag",
+                                           [](const std::string& p) { aimbot::io::read_laser_log(p); });
 }

@@ -1,4 +1,5 @@
-// TUM trajectory files: round trip, tolerated variants, errors naming the line.
+// TUM trajectory files: round trip, tolerated variants, errors naming the
+// line, non-regular files refused quickly.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,6 +10,7 @@
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/tum.hpp"
+#include "non_regular_files.hpp"
 
 namespace fs = std::filesystem;
 using aimbot::InputError;
@@ -106,6 +108,9 @@ TEST(Tum, BadFieldsNameLineAndColumn) {
       {"1.0 0 0 0 0 0 0 inf", "line 2: qw is not finite"},
       {"1.0 0 0 0 0 0 0 0", "line 2: quaternion norm"},
       {"1.0 0 0 0 1 2 3 4", "line 2: quaternion norm"},
+      {"1.0 0 0 0 0 0 0 1.02", "line 2: quaternion norm"},  // more than 1% off
+      {"1.0 1e308 0 0 0 0 0 1", "line 2: translation of"},
+      {"1.0 0 -2e6 0 0 0 0 1", "line 2: translation of 2000000"},
   };
   for (const Case& c : cases) {
     const fs::path p = write_text("bad.txt", "0.5 0 0 0 0 0 0 1\n" + c.line + "\n");
@@ -116,7 +121,7 @@ TEST(Tum, BadFieldsNameLineAndColumn) {
 
 TEST(Tum, MissingFileNamesFile) {
   const std::string msg = read_error("/nonexistent/dir/traj.txt");
-  EXPECT_NE(msg.find("/nonexistent/dir/traj.txt: cannot open"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/nonexistent/dir/traj.txt: TUM trajectory not found"), std::string::npos) << msg;
 }
 
 TEST(Tum, Pose2ToStampedIsYawAboutZAtZeroHeight) {
@@ -126,4 +131,16 @@ TEST(Tum, Pose2ToStampedIsYawAboutZAtZeroHeight) {
   // Body x points along world +y after a +90 deg yaw (REP-103, CCW).
   EXPECT_LT((p.T.rotation() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-12);
   EXPECT_LT((p.T.rotation() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+}
+
+TEST(Tum, NearUnitQuaternionIsNormalised) {
+  const auto poses = aimbot::io::read_tum(write_text("near.txt", "1.0 1e6 0 0 0 0 0 1.009\n").string());
+  ASSERT_EQ(poses.size(), 1u);
+  EXPECT_LT((poses[0].T.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+  EXPECT_EQ(poses[0].T.translation().x(), 1e6);
+}
+
+TEST(Tum, NonRegularFilesAreRefusedQuickly) {
+  aimbot::test::expect_non_regular_refused(scratch("nonregular").string(), "traj.txt",
+                                           [](const std::string& p) { aimbot::io::read_tum(p); });
 }

@@ -96,7 +96,7 @@ void write_metrics_json(const MetricsReport& report, const std::string& path, co
   }
   j["criteria"] = std::move(criteria);
   j["images"] = images;
-  io::write_file_atomic(path, j.dump(2) + "\n");
+  io::write_file_atomic(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 SavedMetrics read_metrics_json(const std::string& path) {

@@ -117,7 +117,7 @@ std::string slam_benchmark_json(const SlamBenchmarkResult& r) {
   j["trans_sq_std_m2"] = number_or_null(r.trans_sq_std_m2);
   j["rot_sq_mean_deg2"] = number_or_null(r.rot_sq_mean_deg2);
   j["rot_sq_std_deg2"] = number_or_null(r.rot_sq_std_deg2);
-  return j.dump();
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace aimbot::eval

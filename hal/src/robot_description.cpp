@@ -1,7 +1,5 @@
 #include "aimbot/hal/robot_description.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include <console_bridge/console.h>
 #include <tinyxml2.h>
@@ -9,6 +7,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/input_file.hpp"
 
 namespace aimbot::hal {
 namespace {
@@ -86,14 +85,13 @@ Eigen::Isometry3d RobotDescription::T_footprint_laser() const {
 }
 
 RobotDescription load_robot_description(const std::string& urdf_path) {
-  std::ifstream in(urdf_path);
-  if (!in) throw input_error(urdf_path, "", "cannot open URDF file");
-  std::stringstream text;
-  text << in.rdbuf();
+  // A robot description is a few kB; the cap keeps /dev/zero or a wrong file
+  // from being read into memory.
+  const std::string text = read_regular_file(urdf_path, 16u << 20, "URDF file");
   // urdfdom logs its parse errors to the console (console_bridge); we report
   // our own one line instead.
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   if (!model) throw input_error(urdf_path, "", "not a valid URDF robot");
 
   RobotDescription d;
@@ -144,7 +142,7 @@ RobotDescription load_robot_description(const std::string& urdf_path) {
   check_transform(urdf_path, "joint ptu_pan", d.T_ptu_pan);
   check_transform(urdf_path, "joint ptu_tilt", d.T_pan_tilt);
   check_transform(urdf_path, "joint camera_optical_joint", d.T_camlink_optical);
-  read_base_facts(urdf_path, text.str(), d);
+  read_base_facts(urdf_path, text, d);
   return d;
 }
 

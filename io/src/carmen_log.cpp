@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/input_file.hpp"
 #include "aimbot/hal/pose2.hpp"
 #include "aimbot/io/laser_log.hpp"
 #include "aimbot/io/tum.hpp"
@@ -30,11 +31,21 @@ bool ends_with(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Far above the longest real line (kMaxBeams beams of ~10 characters); a
+// longer one is not a CARMEN log (or a gzip bomb), and refusing it bounds the
+// memory a line can take.
+constexpr std::size_t kMaxLineBytes = std::size_t{16} << 20;
+
 // Reads lines from a plain or gzip'ed file. gzopen reads plain files
-// transparently, so with zlib every file goes through it.
+// transparently, so with zlib every file goes through it. Lines are split
+// here rather than by gzgets/getline, so a NUL byte (a binary file, not a
+// log) and an over-long line are errors instead of a silent cut or an
+// unbounded string.
 class LineSource {
  public:
   explicit LineSource(const std::string& path) : path_(path) {
+    // Before opening: a FIFO would block in open, /dev/zero never end.
+    require_regular_file(path, "CARMEN log");
 #ifdef AIMBOT_HAVE_ZLIB
     gz_ = gzopen(path.c_str(), "rb");
     if (gz_ == nullptr) throw input_error(path, "", std::string("cannot open: ") + std::strerror(errno));
@@ -62,29 +73,49 @@ class LineSource {
   // a read error (a truncated or corrupt gzip stream shows up here).
   bool next(std::string& line, int line_no) {
     line.clear();
-#ifdef AIMBOT_HAVE_ZLIB
-    char buf[16384];
-    while (gzgets(gz_, buf, sizeof buf) != nullptr) {
-      line += buf;
-      if (!line.empty() && line.back() == '\n') {
-        line.pop_back();
+    for (;;) {
+      if (at_ == buf_.size() && !fill(line_no)) return !line.empty();  // last line without '\n'
+      const char* begin = buf_.data() + at_;
+      const std::size_t avail = buf_.size() - at_;
+      const char* nl = static_cast<const char*>(std::memchr(begin, '\n', avail));
+      const std::size_t take = nl != nullptr ? static_cast<std::size_t>(nl - begin) : avail;
+      if (std::memchr(begin, '\0', take) != nullptr)
+        throw input_error(path_, "line " + std::to_string(line_no), "NUL byte: a binary file, not a CARMEN text log");
+      if (line.size() + take > kMaxLineBytes)
+        throw input_error(path_, "line " + std::to_string(line_no),
+                          "longer than " + std::to_string(kMaxLineBytes) + " bytes: not a CARMEN log");
+      line.append(begin, take);
+      at_ += take;
+      if (nl != nullptr) {
+        ++at_;
         return true;
       }
     }
-    int err = Z_OK;
-    const char* msg = gzerror(gz_, &err);
-    if (err != Z_OK && err != Z_STREAM_END)
-      throw input_error(path_, "line " + std::to_string(line_no), std::string("read error: ") + msg);
-    return !line.empty();  // last line without '\n'
-#else
-    if (std::getline(in_, line)) return true;
-    if (in_.bad()) throw input_error(path_, "line " + std::to_string(line_no), "read error");
-    return false;
-#endif
   }
 
  private:
+  // Refills buf_; false at the end of the data.
+  bool fill(int line_no) {
+    buf_.resize(std::size_t{1} << 16);
+    at_ = 0;
+#ifdef AIMBOT_HAVE_ZLIB
+    const int got = gzread(gz_, buf_.data(), static_cast<unsigned>(buf_.size()));
+    int err = Z_OK;
+    const char* msg = gzerror(gz_, &err);
+    if (got < 0 || (err != Z_OK && err != Z_STREAM_END))
+      throw input_error(path_, "line " + std::to_string(line_no), std::string("read error: ") + msg);
+    buf_.resize(static_cast<std::size_t>(got));
+#else
+    in_.read(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    if (in_.bad()) throw input_error(path_, "line " + std::to_string(line_no), "read error");
+    buf_.resize(static_cast<std::size_t>(in_.gcount()));
+#endif
+    return !buf_.empty();
+  }
+
   std::string path_;
+  std::string buf_;
+  std::size_t at_ = 0;
 #ifdef AIMBOT_HAVE_ZLIB
   gzFile gz_ = nullptr;
 #else

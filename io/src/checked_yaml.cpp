@@ -8,6 +8,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/input_file.hpp"
+#include "aimbot/hal/printable.hpp"
 
 namespace aimbot::io {
 
@@ -56,15 +58,25 @@ std::string fmt(double v) {
 }  // namespace
 
 CheckedYaml CheckedYaml::load_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw input_error(path, "", "file not found");
+  // Configuration and checkpoints are small; a larger file is not one of them.
+  constexpr std::uintmax_t kMaxYamlBytes = 64u << 20;
+  const std::string text = read_regular_file(path, kMaxYamlBytes, "YAML file");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw input_error(path, "line " + std::to_string(e.mark.line + 1), e.msg);
   }
   if (!root.IsMap()) throw input_error(path, "", "top level must be a mapping of keys");
   return CheckedYaml(path, hold(root), "");
+}
+
+// Names and paths end up in JSON, which cannot hold invalid UTF-8: found only
+// when metrics.json is written, it would lose a whole run's results, so it
+// is refused at reading.
+std::string CheckedYaml::utf8_text(const std::string& value, const std::string& at) const {
+  if (!is_valid_utf8(value)) throw input_error(file_, at, "must be UTF-8 text");
+  return value;
 }
 
 CheckedYaml::CheckedYaml(std::string file, std::shared_ptr<const Node> node, std::string path)
@@ -167,7 +179,7 @@ std::string CheckedYaml::string(const std::string& key, const std::string& fallb
   const YAML::Node n = get(key)->n;
   if (!n.IsDefined() || n.IsNull()) return fallback;
   if (!n.IsScalar()) throw input_error(file_, where(key) + line_of(n), "must be a string");
-  return n.as<std::string>();
+  return utf8_text(n.as<std::string>(), where(key) + line_of(n));
 }
 
 std::string CheckedYaml::string(const std::string& key) const {
@@ -202,7 +214,7 @@ std::vector<std::string> CheckedYaml::strings(const std::string& key) const {
   if (!n.IsSequence()) throw input_error(file_, where(key) + line_of(n), "must be a list of strings");
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsScalar()) throw input_error(file_, where(key) + "[" + std::to_string(i) + "]" + line_of(n[i]), "must be a string");
-    out.push_back(n[i].as<std::string>());
+    out.push_back(utf8_text(n[i].as<std::string>(), where(key) + "[" + std::to_string(i) + "]" + line_of(n[i])));
   }
   return out;
 }

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <limits>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/input_file.hpp"
 #include "aimbot/io/atomic_file.hpp"
 #include "cloud_io_detail.hpp"
 
@@ -82,11 +82,10 @@ void put(std::string& bytes, T value) {
 CloudFile read_cloud(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".ply" && ext != ".pcd") throw input_error(path, "", "unknown point-cloud extension (want .ply or .pcd)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw input_error(path, "", "not found or not readable");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ext == ".ply" ? detail::read_ply(path, ss.str()) : detail::read_pcd(path, ss.str());
+  // Before opening: a FIFO would block in open and /dev/zero never ends. A
+  // regular file's size bounds what the readers below may allocate.
+  const std::string bytes = read_regular_file(path, std::numeric_limits<std::uintmax_t>::max(), "point cloud");
+  return ext == ".ply" ? detail::read_ply(path, bytes) : detail::read_pcd(path, bytes);
 }
 
 void write_pcd(const std::string& path, const hal::PointCloud& cloud, const Eigen::Isometry3d& viewpoint) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "aimbot/hal/error.hpp"
 #include "aimbot/io/cloud_io.hpp"
 
 namespace aimbot::io::detail {
@@ -39,6 +40,31 @@ inline double decode(const unsigned char* p, const Scalar& s) {
       if (s.size_bytes == 4) { std::int32_t i; std::memcpy(&i, p, 4); return i; }
       { std::int64_t i; std::memcpy(&i, p, 8); return static_cast<double>(i); }
   }
+}
+
+// Refuses (InputError "FILE: WHERE: ...") more than kMaxCloudPoints points.
+inline void check_point_ceiling(std::uint64_t count, const std::string& file, const std::string& where) {
+  if (count > kMaxCloudPoints)
+    throw input_error(file, where, std::to_string(count) + " points is more than the " + std::to_string(kMaxCloudPoints) +
+                                       " accepted");
+}
+
+// Refuses `count` records (`noun`: "points", "records") that the `bytes_left`
+// bytes of data cannot hold, before anything is allocated for them: binary
+// records take `unit` bytes each; ASCII ones hold `unit` values of at least 2
+// bytes each ("0 "; the file's last value needs no separator, hence + 1).
+// Division, not multiplication, so no header count can overflow the test.
+inline void check_fits(std::uint64_t count, std::uint64_t unit, bool binary, std::uint64_t bytes_left,
+                       const std::string& file, const std::string& where, const std::string& noun) {
+  if (count == 0 || unit == 0) return;
+  const std::uint64_t per_record = binary ? unit : 2 * unit;
+  const std::uint64_t budget = binary ? bytes_left : bytes_left + 1;
+  if (count <= budget / per_record) return;
+  throw input_error(file, where,
+                    std::to_string(count) + " " + noun + " of " +
+                        (binary ? std::to_string(unit) + " bytes" : std::to_string(unit) + " values (2+ bytes each)") +
+                        " need more than the " + std::to_string(bytes_left) +
+                        " bytes left in the file (truncated or corrupt)");
 }
 
 // Where each role lives in a record (index into the Scalar list, -1 = absent).

@@ -1,10 +1,14 @@
 // PCD reader (PCL's format v0.7: header lines VERSION FIELDS SIZE TYPE COUNT
 // WIDTH HEIGHT VIEWPOINT POINTS DATA, then ascii or binary records).
+// Every count in the header is checked against kMaxCloudPoints / kMaxPcdCount
+// and the bytes after the header before anything is allocated for it: a
+// header is a few bytes that can claim gigabytes (see cloud_io.hpp).
 #include <cmath>
 #include <cstring>
 #include <sstream>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/io/checked_pose.hpp"
 #include "cloud_io_detail.hpp"
 
 namespace aimbot::io::detail {
@@ -39,7 +43,9 @@ struct Header {
   std::vector<std::string> names, types;
   std::vector<long> sizes, counts;
   long width = -1, height = 1, points = -1;
-  std::vector<double> viewpoint;
+  bool points_given = false;
+  std::vector<double> viewpoint;  // tx ty tz qw qx qy qz, each finite
+  std::string viewpoint_where;
   std::string data;
   std::size_t data_offset = 0;
   int data_line = 0;
@@ -66,10 +72,20 @@ Header parse_header(const std::string& file, const std::string& bytes) {
     else if (key == "COUNT") for (const auto& v : vals) h.counts.push_back(to_long(v, file, where));
     else if (key == "WIDTH" && vals.size() == 1) h.width = to_long(vals[0], file, where);
     else if (key == "HEIGHT" && vals.size() == 1) h.height = to_long(vals[0], file, where);
-    else if (key == "POINTS" && vals.size() == 1) h.points = to_long(vals[0], file, where);
-    else if (key == "VIEWPOINT") {
+    else if (key == "POINTS" && vals.size() == 1) {
+      h.points = to_long(vals[0], file, where);
+      h.points_given = true;
+    } else if (key == "VIEWPOINT") {
       if (vals.size() != 7) throw input_error(file, where, "needs 7 values (tx ty tz qw qx qy qz)");
-      for (const auto& v : vals) h.viewpoint.push_back(to_double(v, file, where));
+      static const char* const kNames[7] = {"tx", "ty", "tz", "qw", "qx", "qy", "qz"};
+      h.viewpoint.clear();
+      for (std::size_t k = 0; k < 7; ++k) {
+        h.viewpoint.push_back(to_double(vals[k], file, where));
+        // strtod reads "nan" and "inf" (legal for points, not for a pose).
+        if (!std::isfinite(h.viewpoint.back()))
+          throw input_error(file, where, std::string(kNames[k]) + " is not finite: '" + vals[k] + "'");
+      }
+      h.viewpoint_where = where;
     } else if (key == "DATA" && vals.size() == 1) {
       h.data = vals[0];
       h.data_offset = pos;
@@ -96,10 +112,29 @@ Header parse_header(const std::string& file, const std::string& bytes) {
     const bool ok = (t == "F" && (s == 4 || s == 8)) || ((t == "U" || t == "I") && (s == 1 || s == 2 || s == 4 || s == 8));
     if (!ok) throw input_error(file, "TYPE", "field '" + h.names[i] + "': type " + t + " with size " + std::to_string(s));
     if (h.counts[i] < 1) throw input_error(file, "COUNT", "field '" + h.names[i] + "' has count < 1");
+    // Each COUNT becomes that many scalars per point below, before any data
+    // is read: bounded so "COUNT 1000000000" cannot allocate gigabytes.
+    if (h.counts[i] > kMaxPcdCount)
+      throw input_error(file, "COUNT", "field '" + h.names[i] + "' has count " + std::to_string(h.counts[i]) +
+                                           ", more than the " + std::to_string(kMaxPcdCount) + " accepted");
   }
+  long scalars = 0;  // <= n * kMaxPcdCount: no overflow
+  for (const long c : h.counts) scalars += c;
+  if (scalars > kMaxPcdCount)
+    throw input_error(file, "COUNT", std::to_string(scalars) + " values per point in all, more than the " +
+                                         std::to_string(kMaxPcdCount) + " accepted");
   if (h.width < 0) throw input_error(file, "WIDTH", "missing or negative");
   if (h.height < 1) throw input_error(file, "HEIGHT", "must be >= 1");
-  if (h.points < 0) h.points = h.width * h.height;
+  if (h.points_given) {
+    if (h.points < 0) throw input_error(file, "POINTS", "is negative");
+    check_point_ceiling(static_cast<std::uint64_t>(h.points), file, "POINTS");
+  }
+  // Divide before multiplying: WIDTH * HEIGHT can overflow a long.
+  const long max_points = static_cast<long>(kMaxCloudPoints);
+  if (h.width > max_points / h.height)
+    throw input_error(file, "WIDTH * HEIGHT", std::to_string(h.width) + " * " + std::to_string(h.height) +
+                                                  " points is more than the " + std::to_string(kMaxCloudPoints) + " accepted");
+  if (!h.points_given) h.points = h.width * h.height;
   if (h.points != h.width * h.height) throw input_error(file, "POINTS", "is not WIDTH * HEIGHT");
   return h;
 }
@@ -121,20 +156,18 @@ CloudFile read_pcd(const std::string& file, const std::string& bytes) {
   CloudFile out;
   if (h.viewpoint.size() == 7) {
     const auto& v = h.viewpoint;
-    Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
-    if (!(q.norm() > 1e-9)) throw input_error(file, "VIEWPOINT", "zero quaternion");
-    out.viewpoint = Eigen::Translation3d(v[0], v[1], v[2]) * q.normalized();
+    out.viewpoint = checked_pose(Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond(v[3], v[4], v[5], v[6]), file,
+                                 h.viewpoint_where);
     out.has_viewpoint = !(v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 1 && v[4] == 0 && v[5] == 0 && v[6] == 0);
   }
   const std::size_t n = static_cast<std::size_t>(h.points);
+  const bool binary = h.data == "binary";
+  check_fits(n, binary ? record : fields.size(), binary, bytes.size() - h.data_offset, file,
+             "POINTS (DATA " + h.data + ")", "points");
   out.cloud.points.reserve(n);
   std::vector<double> values(fields.size());
   const bool rgb_float = roles.rgb >= 0 && fields[roles.rgb].kind == 'F';
-  if (h.data == "binary") {
-    if (bytes.size() - h.data_offset < n * record)
-      throw input_error(file, "DATA binary", "truncated: " + std::to_string(n) + " points of " + std::to_string(record) +
-                                                 " bytes need " + std::to_string(n * record) + " bytes, file has " +
-                                                 std::to_string(bytes.size() - h.data_offset));
+  if (binary) {
     const auto* base = reinterpret_cast<const unsigned char*>(bytes.data()) + h.data_offset;
     for (std::size_t i = 0; i < n; ++i) {
       const unsigned char* rec = base + i * record;

@@ -1,5 +1,10 @@
 // PLY reader (ascii 1.0 and binary_little_endian 1.0). Only the `vertex`
 // element is read; elements before it are skipped (fixed-size ones in binary).
+// Element counts are 64-bit in the header; each is checked against the bytes
+// after the header (and the vertex count against kMaxCloudPoints) before it
+// drives a loop or an allocation: a header line can claim 2^64 records.
+#include <charconv>
+#include <cstdint>
 #include <cstdlib>
 #include <sstream>
 
@@ -22,7 +27,7 @@ bool ply_type(const std::string& t, char& kind, int& size) {
 
 struct Element {
   std::string name;
-  long count = 0;
+  std::uint64_t count = 0;
   std::vector<Scalar> scalars;
   bool has_list = false;
   std::size_t record_bytes = 0;
@@ -61,10 +66,10 @@ CloudFile read_ply(const std::string& file, const std::string& bytes) {
       Element e;
       std::string count;
       ss >> e.name >> count;
-      char* end = nullptr;
-      e.count = std::strtol(count.c_str(), &end, 10);
-      if (e.name.empty() || count.empty() || *end != '\0' || e.count < 0)
-        throw input_error(file, "element (" + where + ")", "want 'element NAME COUNT'");
+      const auto [end, ec] = std::from_chars(count.data(), count.data() + count.size(), e.count);
+      if (e.name.empty() || count.empty() || ec != std::errc() || end != count.data() + count.size())
+        throw input_error(file, "element " + e.name + " (" + where + ")",
+                          "want 'element NAME COUNT' (COUNT a whole number below 2^64)");
       elements.push_back(e);
     } else if (key == "property") {
       if (elements.empty()) throw input_error(file, "property (" + where + ")", "before any element");
@@ -101,23 +106,35 @@ CloudFile read_ply(const std::string& file, const std::string& bytes) {
   if (v.has_list) throw input_error(file, "element vertex", "list properties in vertices are not supported");
   const Roles roles = find_roles(v.scalars, file, "element vertex");
   const bool binary = format == "binary_little_endian";
-  // Skip the elements stored before the vertices.
+  check_point_ceiling(v.count, file, "element vertex");
+  // Skip the elements stored before the vertices. Each one's size is checked
+  // against what is left of the file first (its count times record size
+  // could overflow, and an ASCII count of 9e18 would loop for ever).
   for (std::size_t e = 0; e < vi; ++e) {
+    const Element& el = elements[e];
+    const std::string where = "element " + el.name;
     if (binary) {
-      if (elements[e].has_list) throw input_error(file, "element " + elements[e].name, "list element before vertex in binary PLY is not supported");
-      pos += elements[e].record_bytes * static_cast<std::size_t>(elements[e].count);
+      if (el.has_list) throw input_error(file, where, "list element before vertex in binary PLY is not supported");
+      check_fits(el.count, el.record_bytes, true, bytes.size() - pos, file, where, "records");
+      pos += static_cast<std::size_t>(el.count * el.record_bytes);  // <= bytes left: no overflow
     } else {
-      for (long i = 0; i < elements[e].count; ++i) next_line();
+      // A record is a line: one byte at least, even without properties.
+      if (el.count > bytes.size() - pos + 1)
+        throw input_error(file, where, std::to_string(el.count) + " records need more lines than the " +
+                                           std::to_string(bytes.size() - pos) + " bytes left in the file (truncated or corrupt)");
+      for (std::uint64_t i = 0; i < el.count; ++i) {
+        if (pos >= bytes.size())
+          throw input_error(file, where, "truncated: " + std::to_string(i) + " of " + std::to_string(el.count) + " records");
+        next_line();
+      }
     }
   }
   CloudFile out;
   const std::size_t n = static_cast<std::size_t>(v.count);
+  check_fits(n, binary ? v.record_bytes : v.scalars.size(), binary, bytes.size() - pos, file, "element vertex", "vertices");
   out.cloud.points.reserve(n);
   std::vector<double> values(v.scalars.size());
   if (binary) {
-    if (pos > bytes.size() || (bytes.size() - pos) < n * v.record_bytes)
-      throw input_error(file, "element vertex", "truncated binary data: " + std::to_string(n) + " vertices need " +
-                                                    std::to_string(n * v.record_bytes) + " bytes");
     const auto* base = reinterpret_cast<const unsigned char*>(bytes.data()) + pos;
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t f = 0; f < v.scalars.size(); ++f) values[f] = decode(base + i * v.record_bytes + v.scalars[f].offset_bytes, v.scalars[f]);

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/input_file.hpp"
 #include "aimbot/io/atomic_file.hpp"
 
 namespace aimbot::io {
@@ -43,6 +44,9 @@ class PgmScanner {
     while (pos_ < data_.size() && !is_space(data_[pos_]) && data_[pos_] != '#') ++pos_;
     return data_.substr(start, pos_ - start);
   }
+
+  // Bytes after the current position (the pixel data once the header is read).
+  std::size_t remaining() const { return data_.size() - pos_; }
 
   long number(const char* what, long lo, long hi) {
     const std::string t = token();
@@ -85,16 +89,9 @@ class PgmScanner {
   int line_ = 1;
 };
 
-std::string read_whole_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw input_error(path, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 Pgm read_pgm(const std::string& path) {
-  const std::string data = read_whole_file(path);
+  // A regular file first: /dev/zero would be read for ever, a FIFO block.
+  const std::string data = read_regular_file(path, kMaxMapImageBytes, "map image");
   PgmScanner scan(path, data);
   const std::string magic = scan.token();
   if (magic != "P5" && magic != "P2")
@@ -102,13 +99,23 @@ Pgm read_pgm(const std::string& path) {
   Pgm pgm;
   pgm.width = static_cast<int>(scan.number("width", 1, 1 << 16));
   pgm.height = static_cast<int>(scan.number("height", 1, 1 << 16));
+  const std::string size_where = scan.where();
   const long maxval = scan.number("maxval", 1, 65535);
-  const std::size_t n = static_cast<std::size_t>(pgm.width) * pgm.height;
-  pgm.pixels.resize(n);
+  const std::size_t n = static_cast<std::size_t>(pgm.width) * pgm.height;  // <= 2^32: no overflow
+  if (n > kMaxMapCells)
+    throw input_error(path, size_where, "width * height = " + std::to_string(pgm.width) + " * " + std::to_string(pgm.height) +
+                                            " cells is more than the " + std::to_string(kMaxMapCells) + " accepted");
   // map_server loads through SDL_image, which hands it 8-bit values; rescale
   // other depths the same way so thresholds keep their meaning.
   auto to8 = [maxval](long v) { return static_cast<std::uint8_t>(maxval == 255 ? v : (v * 255 + maxval / 2) / maxval); };
+  // The header's size is checked against the bytes that follow it before
+  // anything is allocated: ASCII values take at least 2 bytes ("0 ", the
+  // last one needing no separator), binary ones 1 or 2.
   if (magic == "P2") {
+    if ((scan.remaining() + 1) / 2 < n)
+      throw input_error(path, "pixel data", "truncated: " + std::to_string(n) + " ASCII pixels need at least " +
+                                                std::to_string(2 * n - 1) + " bytes, got " + std::to_string(scan.remaining()));
+    pgm.pixels.resize(n);
     for (std::size_t i = 0; i < n; ++i) pgm.pixels[i] = to8(scan.number("pixel value", 0, maxval));
     return pgm;
   }
@@ -118,6 +125,7 @@ Pgm read_pgm(const std::string& path) {
   if (have < n * bytes_per_px)
     throw input_error(path, "pixel data",
                       "truncated: expected " + std::to_string(n * bytes_per_px) + " bytes, got " + std::to_string(have));
+  pgm.pixels.resize(n);
   const auto* p = reinterpret_cast<const unsigned char*>(data.data() + start);
   for (std::size_t i = 0; i < n; ++i) {
     const long v = bytes_per_px == 1 ? p[i] : (long{p[2 * i]} << 8 | p[2 * i + 1]);  // 16-bit PGM is big-endian
@@ -166,11 +174,12 @@ std::string exact(double v) {
 }  // namespace
 
 hal::OccupancyGrid read_map(const std::string& yaml_path) {
+  // A regular file of sane size first (a FIFO would block yaml-cpp's open,
+  // /dev/zero never end); a map YAML is a few hundred bytes.
+  const std::string text = read_regular_file(yaml_path, kMaxMapYamlBytes, "map YAML");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw input_error(yaml_path, "", "cannot open");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw input_error(yaml_path, "line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
   }
@@ -187,7 +196,13 @@ hal::OccupancyGrid read_map(const std::string& yaml_path) {
   if (image_name.empty()) throw input_error(yaml_path, "image", "empty file name");
 
   grid.resolution_m = as_number(require(root, yaml_path, "resolution"), yaml_path, "resolution");
-  if (grid.resolution_m <= 0.0) throw input_error(yaml_path, "resolution", "must be > 0 (m per cell)");
+  // A tiny resolution is not harmless: code that sizes images or kernels in
+  // cells from metres allocates (metres / resolution)^2 bytes; 1e-9 m/cell
+  // made OpenCV ask for 2.5e17.
+  if (!(grid.resolution_m >= kMinMapResolutionM && grid.resolution_m <= kMaxMapResolutionM))
+    throw input_error(yaml_path, "resolution",
+                      "must be within [" + exact(kMinMapResolutionM) + ", " + exact(kMaxMapResolutionM) + "] m per cell, got " +
+                          exact(grid.resolution_m));
 
   const YAML::Node origin = require(root, yaml_path, "origin");
   if (!origin.IsSequence() || origin.size() != 3)
@@ -195,6 +210,8 @@ hal::OccupancyGrid read_map(const std::string& yaml_path) {
   grid.origin.x_m = as_number(origin[0], yaml_path, "origin");
   grid.origin.y_m = as_number(origin[1], yaml_path, "origin");
   grid.origin.yaw_rad = as_number(origin[2], yaml_path, "origin");
+  if (std::abs(grid.origin.x_m) > kMaxMapOriginM || std::abs(grid.origin.y_m) > kMaxMapOriginM)
+    throw input_error(yaml_path, "origin", "beyond 1000 km: a corrupt value");
 
   // map_server reads negate as an int; accept true/false too.
   bool negate = false;

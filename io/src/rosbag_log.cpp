@@ -32,6 +32,7 @@
 #include <string_view>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/input_file.hpp"
 #include "aimbot/io/laser_log.hpp"
 
 namespace aimbot::io {
@@ -197,6 +198,8 @@ void add_odom(const std::string& path, const std::string& topic, std::size_t ind
 
 LaserLog read_bag(const std::string& path, const std::string& scan_topic, const std::string& odom_topic,
                   double max_odom_gap_s) {
+  // Before any open: a FIFO would block, /dev/zero be walked for ever.
+  require_regular_file(path, "ROS bag");
   check_index_offsets(path);
   rosbag::Bag bag;
   bag.open(path, rosbag::bagmode::Read);

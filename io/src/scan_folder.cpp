@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <system_error>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/cloud_io.hpp"
@@ -53,12 +54,20 @@ std::string write_scan(const std::string& dir, double stamp_unix_s, const hal::P
 }
 
 std::vector<ScanFile> read_scan_folder(const std::string& dir) {
-  if (!fs::is_directory(dir)) throw input_error(dir, "", "not a folder");
+  // error_code overloads throughout: a symlink loop, an over-long name or an
+  // unreadable folder is an InputError, never a filesystem_error.
+  std::error_code ec;
+  if (dir.empty()) throw InputError("an empty folder name was given as the scan folder");
+  if (!fs::is_directory(dir, ec)) throw input_error(dir, "", "not a folder" + (ec ? ": " + ec.message() : std::string()));
   std::vector<std::string> paths;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && name.rfind("pc_", 0) == 0 && e.path().extension() == ".pcd") paths.push_back(e.path().string());
+  fs::directory_iterator it(dir, ec);
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const fs::path& p = it->path();
+    // Every pc_*.pcd, whatever its type: a FIFO or folder under a scan's
+    // name is refused by read_cloud (require_regular_file), not skipped.
+    if (p.filename().string().rfind("pc_", 0) == 0 && p.extension() == ".pcd") paths.push_back(p.string());
   }
+  if (ec) throw input_error(dir, "", "cannot list the folder: " + ec.message());
   if (paths.empty()) throw input_error(dir, "", "no pc_*.pcd scans in the folder");
   std::sort(paths.begin(), paths.end());
   std::vector<ScanFile> scans;

@@ -11,6 +11,7 @@
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/atomic_file.hpp"
+#include "aimbot/io/checked_pose.hpp"
 #include "aimbot/io/numeric_fields.hpp"
 
 namespace aimbot::io {
@@ -25,19 +26,13 @@ std::vector<hal::StampedPose> read_tum(const std::string& path) {
   for_each_data_line(path, [&](const std::string& line, const std::string& where) {
     const std::array<double, 8> v = parse_numeric_fields(
         line, kColumns, path, where, "expected 8 columns (timestamp tx ty tz qx qy qz qw)", true);
-    Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-    const double norm = q.norm();
-    if (std::abs(norm - 1.0) > 0.05)
-      throw input_error(path, where, "quaternion norm " + std::to_string(norm) + " is not 1 (columns swapped?)");
-    q.normalize();
-
+    // Finite already (parse_numeric_fields); the translation's range and the
+    // quaternion's norm by the rule every pose file follows.
     hal::StampedPose p;
     p.stamp = v[0];
-    p.T = Eigen::Isometry3d::Identity();
-    p.T.linear() = q.toRotationMatrix();
-    p.T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    p.T = checked_pose(Eigen::Vector3d(v[1], v[2], v[3]), Eigen::Quaterniond(v[7], v[4], v[5], v[6]), path, where);
     poses.push_back(p);
-  });
+  }, "TUM trajectory");
   return poses;
 }
 

@@ -6,8 +6,10 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/io/atomic_file.hpp"
 #include "aimbot/sim/rng.hpp"
 
 namespace aimbot::sim {
@@ -152,26 +154,21 @@ std::vector<SurfacePoint> sample_surface(const Scene& scene, double spacing_m, s
 }
 
 void write_surface_ply(const std::vector<SurfacePoint>& points, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw input_error(path, "", "cannot write file");
-    f << "ply\nformat binary_little_endian 1.0\ncomment AIMBot ground-truth surface sampling\n"
-      << "element vertex " << points.size() << "\n"
-      << "property float x\nproperty float y\nproperty float z\n"
-      << "property float nx\nproperty float ny\nproperty float nz\n"
-      << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-    for (const SurfacePoint& p : points) {
-      float xyzn[6] = {p.position_m.x(), p.position_m.y(), p.position_m.z(), p.normal.x(), p.normal.y(), p.normal.z()};
-      f.write(reinterpret_cast<const char*>(xyzn), sizeof(xyzn));
-      const std::uint8_t rgb[3] = {static_cast<std::uint8_t>(std::lround(255 * p.rgb.x())),
-                                   static_cast<std::uint8_t>(std::lround(255 * p.rgb.y())),
-                                   static_cast<std::uint8_t>(std::lround(255 * p.rgb.z()))};
-      f.write(reinterpret_cast<const char*>(rgb), 3);
-    }
-    if (!f) throw input_error(path, "", "write failed");
+  std::ostringstream f;
+  f << "ply\nformat binary_little_endian 1.0\ncomment AIMBot ground-truth surface sampling\n"
+    << "element vertex " << points.size() << "\n"
+    << "property float x\nproperty float y\nproperty float z\n"
+    << "property float nx\nproperty float ny\nproperty float nz\n"
+    << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  for (const SurfacePoint& p : points) {
+    float xyzn[6] = {p.position_m.x(), p.position_m.y(), p.position_m.z(), p.normal.x(), p.normal.y(), p.normal.z()};
+    f.write(reinterpret_cast<const char*>(xyzn), sizeof(xyzn));
+    const std::uint8_t rgb[3] = {static_cast<std::uint8_t>(std::lround(255 * p.rgb.x())),
+                                 static_cast<std::uint8_t>(std::lround(255 * p.rgb.y())),
+                                 static_cast<std::uint8_t>(std::lround(255 * p.rgb.z()))};
+    f.write(reinterpret_cast<const char*>(rgb), 3);
   }
-  std::filesystem::rename(tmp, path);
+  io::write_file_atomic(path, f.str());  // a full disk is reported; no .tmp is left
 }
 
 }  // namespace aimbot::sim

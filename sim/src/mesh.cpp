@@ -5,6 +5,7 @@
 #include <tiny_obj_loader.h>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/input_file.hpp"
 
 namespace aimbot::sim {
 
@@ -85,6 +86,7 @@ TriangleMesh load_obj(const std::string& path, const Eigen::Vector3d& scale) {
   tinyobj::ObjReader reader;
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
+  if (require_regular_file(path, "mesh file") > (1u << 30)) throw input_error(path, "", "larger than 1 GB: not a building's mesh");
   if (!reader.ParseFromFile(path, config)) {
     std::string msg = reader.Error();
     for (char& c : msg) if (c == '\n') c = ' ';
@@ -99,6 +101,9 @@ TriangleMesh load_obj(const std::string& path, const Eigen::Vector3d& scale) {
       const float* v = &attrib.vertices[3 * static_cast<std::size_t>(idx.vertex_index)];
       m.vertices.emplace_back(v[0] * static_cast<float>(scale.x()), v[1] * static_cast<float>(scale.y()),
                               v[2] * static_cast<float>(scale.z()));
+      // 1e5 m as in the SDF reader: beyond it (or NaN) the ray tracer aborts.
+      if (!m.vertices.back().allFinite() || m.vertices.back().cwiseAbs().maxCoeff() > 1e5f)
+        throw input_error(path, "shape " + shape.name, "a vertex is not finite or beyond 1e5 m (after scaling)");
       if (idx.texcoord_index >= 0 && 2 * static_cast<std::size_t>(idx.texcoord_index) + 1 < attrib.texcoords.size()) {
         const float* t = &attrib.texcoords[2 * static_cast<std::size_t>(idx.texcoord_index)];
         m.uvs.emplace_back(t[0], 1.0f - t[1]);  // OBJ v runs upward

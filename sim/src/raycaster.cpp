@@ -40,11 +40,18 @@ RTCScene build_mesh_scene(RTCDevice device, const std::vector<TriangleMesh>& mes
   return scene;
 }
 
+constexpr float kMaxRayOriginM = 1e9f;
+
 void fill_packet(RTCRayHit8& rh, int valid[8], const Eigen::Vector3f* o, const Eigen::Vector3f* d, int count,
                  float near_m, float far_m) {
   for (int k = 0; k < 8; ++k) {
     const int j = k < count ? k : count - 1;  // pad with a copy; marked invalid
     valid[k] = k < count ? -1 : 0;
+    // Embree asserts (and aborts the process) on a ray it cannot trace: a
+    // non-finite origin or direction, or one beyond about 1.8e18. Inputs are
+    // range-checked long before this; reaching here means a defect upstream.
+    AIMBOT_CHECK(o[j].allFinite() && d[j].allFinite() && o[j].cwiseAbs().maxCoeff() < kMaxRayOriginM,
+                 "a ray from a non-finite or far-away origin");
     rh.ray.org_x[k] = o[j].x();
     rh.ray.org_y[k] = o[j].y();
     rh.ray.org_z[k] = o[j].z();

@@ -2,9 +2,11 @@
 // into our own World value and checks what the rest of sim/ relies on.
 #include <filesystem>
 
+#include <console_bridge/console.h>
 #include <sdf/sdf.hh>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/input_file.hpp"
 #include "aimbot/sim/world.hpp"
 
 namespace aimbot::sim {
@@ -25,11 +27,24 @@ std::string resolve(const fs::path& base_dir, const std::string& uri) {
   if (rel.rfind("file://", 0) == 0) rel = rel.substr(7);
   fs::path p(rel);
   if (p.is_relative()) p = base_dir / p;
-  return fs::weakly_canonical(p).string();
+  std::error_code ec;  // a symlink loop: the file check after this names it
+  const fs::path canonical = fs::weakly_canonical(p, ec);
+  return ec ? p.string() : canonical.string();
 }
 
+// A building, in metres: a size or position beyond these is a typo or a
+// fuzzer, and single-precision ray tracing cannot resolve millimetres there.
+constexpr double kMaxSizeM = 1e4;
+constexpr double kMaxPositionM = 1e5;
+
 void need_positive(double v, const std::string& file, const std::string& where, const char* what) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw input_error(file, where, std::string(what) + " must be positive");
+  if (!(v > 0.0 && v <= kMaxSizeM))
+    throw input_error(file, where, std::string(what) + " must be positive and at most " + std::to_string(static_cast<int>(kMaxSizeM)) + " m");
+}
+
+void check_pose(const Eigen::Isometry3d& T, const std::string& file, const std::string& where) {
+  if (!T.matrix().allFinite() || T.translation().cwiseAbs().maxCoeff() > kMaxPositionM)
+    throw input_error(file, where + "/pose", "must be finite and within " + std::to_string(static_cast<int>(kMaxPositionM)) + " m of the origin");
 }
 
 // Fills the geometry part of a Shape; throws on what we do not support.
@@ -56,8 +71,12 @@ void read_geometry(const sdf::Geometry* geom, const fs::path& dir, const std::st
       s.mesh_path = resolve(dir, geom->MeshShape()->Uri());
       const auto sc = geom->MeshShape()->Scale();
       s.mesh_scale = Eigen::Vector3d(sc.X(), sc.Y(), sc.Z());
-      if (!fs::is_regular_file(s.mesh_path))
-        throw input_error(file, s.name + "/geometry/mesh/uri", "mesh file not found: " + s.mesh_path);
+      for (int i = 0; i < 3; ++i) need_positive(s.mesh_scale[i], file, s.name + "/geometry/mesh/scale", "every scale");
+      try {
+        require_regular_file(s.mesh_path, "mesh file");
+      } catch (const InputError& e) {
+        throw input_error(file, s.name + "/geometry/mesh/uri", e.what());
+      }
       return;
     }
     default:
@@ -74,8 +93,11 @@ Material read_material(const sdf::Material* m, const fs::path& dir, const std::s
     if (const sdf::PbrWorkflow* wf = pbr->Workflow(sdf::PbrWorkflowType::METAL)) {
       if (!wf->AlbedoMap().empty()) {
         out.texture_path = resolve(dir, wf->AlbedoMap());
-        if (!fs::is_regular_file(out.texture_path))
-          throw input_error(file, where + "/material/pbr/metal/albedo_map", "texture not found: " + out.texture_path);
+        try {
+          require_regular_file(out.texture_path, "texture");
+        } catch (const InputError& e) {
+          throw input_error(file, where + "/material/pbr/metal/albedo_map", e.what());
+        }
       }
     }
   }
@@ -85,9 +107,13 @@ Material read_material(const sdf::Material* m, const fs::path& dir, const std::s
 }  // namespace
 
 World load_world(const std::string& sdf_path) {
-  if (!fs::is_regular_file(sdf_path)) throw input_error(sdf_path, "", "world file not found");
+  // Worlds are small XML; a larger file is not one (and /dev/zero never ends).
+  if (require_regular_file(sdf_path, "world file") > (256u << 20)) throw input_error(sdf_path, "", "larger than 256 MB: not a world file");
   // libsdformat prints its own coloured errors to stderr; we report one line.
   sdf::Console::Instance()->SetQuiet(true);
+  // libsdformat tries a file that is not SDF as URDF, and urdfdom logs its
+  // own errors through console_bridge.
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   sdf::Root root;
   const sdf::Errors errors = root.Load(sdf_path);
   if (!errors.empty()) {
@@ -116,6 +142,7 @@ World load_world(const std::string& sdf_path) {
         Shape s;
         s.name = prefix + v->Name();
         s.T_world_shape = T_world_link * to_eigen(v->RawPose());
+        check_pose(s.T_world_shape, sdf_path, s.name);
         read_geometry(v->Geom(), dir, sdf_path, s);
         s.material = read_material(v->Material(), dir, sdf_path, s.name);
         world.visuals.push_back(std::move(s));
@@ -125,6 +152,7 @@ World load_world(const std::string& sdf_path) {
         Shape s;
         s.name = prefix + c->Name();
         s.T_world_shape = T_world_link * to_eigen(c->RawPose());
+        check_pose(s.T_world_shape, sdf_path, s.name);
         read_geometry(c->Geom(), dir, sdf_path, s);
         world.collisions.push_back(std::move(s));
       }

@@ -3,8 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
+#include "aimbot/io/atomic_file.hpp"
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/io/cloud_io.hpp"
 #include "aimbot/io/map_io.hpp"
@@ -17,6 +18,7 @@
 namespace aimbot::tools {
 
 void sense(const SenseOptions& o) {
+  io::make_output_dir(o.out_dir);
   const sim::World world = sim::load_world(o.world_path);
   const hal::RobotDescription robot = hal::load_robot_description(default_robot_path());
   sim::SimConfig config;
@@ -27,7 +29,6 @@ void sense(const SenseOptions& o) {
   while (s.pan_tilt().state().moving) s.step();
   s.camera().request_capture();
   s.step();  // a fresh scan and IMU sample at the same pose (the base is still)
-  std::filesystem::create_directories(o.out_dir);
   const auto scan = s.laser().take_scan();
   const auto frame = s.camera().take_frame();
   const auto imu = s.imu().take_sample();
@@ -42,19 +43,20 @@ void sense(const SenseOptions& o) {
     io::write_pcd(o.out_dir + "/cloud.pcd", stack::rgbd_to_cloud(*frame, 1, stack::DepthSmoothing{0}), s.true_T_world_camera());
   }
   if (imu) {
-    std::ofstream f(o.out_dir + "/imu.txt");
+    std::ostringstream f;
     f << "stamp " << imu->stamp << "\nangular_velocity_radps " << imu->angular_velocity_radps.transpose()
       << "\nlinear_acceleration_mps2 " << imu->linear_acceleration_mps2.transpose() << "\norientation_xyzw "
       << imu->orientation.coeffs().transpose() << "\n";
+    io::write_file_atomic(o.out_dir + "/imu.txt", f.str());
   }
   std::printf("wrote scan.csv scan.png depth.png colour.png cloud.pcd imu.txt to %s\n", o.out_dir.c_str());
 }
 
 void export_world(const std::string& world_path, const std::string& out_dir, double resolution_m, double spacing_m) {
+  io::make_output_dir(out_dir);
   const sim::World world = sim::load_world(world_path);
   const hal::RobotDescription robot = hal::load_robot_description(default_robot_path());
   const sim::Scene scene(world, {});
-  std::filesystem::create_directories(out_dir);
   const double laser_z = robot.T_footprint_laser().translation().z();
   io::write_map(sim::occupancy_slice(scene, laser_z, resolution_m), out_dir + "/map.yaml");
   const auto points = sim::sample_surface(scene, spacing_m, 1);

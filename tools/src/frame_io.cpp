@@ -3,12 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/io/atomic_file.hpp"
 
 namespace aimbot::tools {
 namespace {
@@ -16,9 +18,11 @@ namespace {
 namespace fs = std::filesystem;
 
 void write_png_atomic(const cv::Mat& img, const std::string& path) {
-  const std::string tmp = path + ".tmp.png";
-  if (!cv::imwrite(tmp, img)) throw input_error(path, "", "cannot write PNG");
-  fs::rename(tmp, path);
+  // Encoded in memory, then written by the one writer that checks for a
+  // full disk and leaves no temporary file behind.
+  std::vector<std::uint8_t> png;
+  if (!cv::imencode(".png", img, png)) throw input_error(path, "", "cannot encode PNG");
+  io::write_file_atomic(path, std::string(png.begin(), png.end()));
 }
 
 }  // namespace
@@ -38,18 +42,14 @@ void write_colour_png(const hal::RgbdFrame& f, const std::string& path) {
 }
 
 void write_scan_csv(const hal::LaserScan& s, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw input_error(path, "", "cannot write file");
-    out << "# stamp " << s.stamp << " angle_min_rad " << s.angle_min_rad << " angle_increment_rad "
+  std::ostringstream out;
+  out << "# stamp " << s.stamp << " angle_min_rad " << s.angle_min_rad << " angle_increment_rad "
         << s.angle_increment_rad << " range_min_m " << s.range_min_m << " range_max_m " << s.range_max_m << "\n";
-    out << "index,angle_rad,range_m,intensity\n";
-    for (std::size_t i = 0; i < s.ranges_m.size(); ++i)
-      out << i << "," << s.angle_min_rad + static_cast<float>(i) * s.angle_increment_rad << "," << s.ranges_m[i] << ","
-          << s.intensities[i] << "\n";
-  }
-  fs::rename(tmp, path);
+  out << "index,angle_rad,range_m,intensity\n";
+  for (std::size_t i = 0; i < s.ranges_m.size(); ++i)
+    out << i << "," << s.angle_min_rad + static_cast<float>(i) * s.angle_increment_rad << "," << s.ranges_m[i] << ","
+        << s.intensities[i] << "\n";
+  io::write_file_atomic(path, out.str());  // a full disk is reported, not ignored
 }
 
 void write_scan_png(const hal::LaserScan& s, const std::string& path) {

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/printable.hpp"
+#include "aimbot/io/atomic_file.hpp"
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/sim/groundtruth.hpp"
 #include "aimbot/sim/world_generator.hpp"
@@ -31,6 +33,10 @@ namespace {
 
 using aimbot::InputError;
 namespace fs = std::filesystem;
+
+// Bounds of a pose on the command line (see Args::bounded).
+constexpr double kMaxPositionM = 1e6;
+constexpr double kMaxAngleDeg = 3600.0;
 
 const char* kUsage =
     "usage:\n"
@@ -65,6 +71,16 @@ struct Args {
     const auto* v = flag(name);
     if (!v) return fallback;
     return parse((*v)[0], name);
+  }
+  // A position or angle a robot in a building can have: a number beyond
+  // `limit` (1e20 m, a yaw of 1e300 degrees) is finite but meaningless in
+  // single-precision geometry, and is refused here rather than deep in the
+  // ray tracer.
+  static double bounded(const std::string& s, const std::string& name, double limit) {
+    const double x = parse(s, name);
+    if (std::abs(x) > limit)
+      throw InputError("command line: " + name + ": " + s + " is beyond +-" + std::to_string(static_cast<long>(limit)));
+    return x;
   }
   static double parse(const std::string& s, const std::string& name) {
     try {
@@ -115,7 +131,8 @@ int cmd_run(int argc, char** argv) {
     const auto* start = a.flag("--start");
     if (!start) throw InputError("command line: --world needs --start X Y YAW_DEG");
     sc.world_path = a.need("--world");
-    sc.start = {Args::parse((*start)[0], "--start"), Args::parse((*start)[1], "--start"), Args::parse((*start)[2], "--start") * M_PI / 180.0};
+    sc.start = {Args::bounded((*start)[0], "--start X", kMaxPositionM), Args::bounded((*start)[1], "--start Y", kMaxPositionM),
+                Args::bounded((*start)[2], "--start YAW_DEG", kMaxAngleDeg) * M_PI / 180.0};
   } else if (a.flag("--start")) {
     throw InputError("command line: --start goes with --world");
   }
@@ -156,11 +173,11 @@ int cmd_sense(int argc, char** argv) {
   aimbot::tools::SenseOptions o;
   o.world_path = a.positional[0];
   o.out_dir = a.need("--out");
-  o.x_m = Args::parse((*pose)[0], "--pose");
-  o.y_m = Args::parse((*pose)[1], "--pose");
-  o.yaw_deg = Args::parse((*pose)[2], "--pose");
-  o.pan_deg = a.number("--pan", 0.0);
-  o.tilt_deg = a.number("--tilt", 0.0);
+  o.x_m = Args::bounded((*pose)[0], "--pose X", kMaxPositionM);
+  o.y_m = Args::bounded((*pose)[1], "--pose Y", kMaxPositionM);
+  o.yaw_deg = Args::bounded((*pose)[2], "--pose YAW_DEG", kMaxAngleDeg);
+  o.pan_deg = a.flag("--pan") ? Args::bounded(a.need("--pan"), "--pan", kMaxAngleDeg) : 0.0;
+  o.tilt_deg = a.flag("--tilt") ? Args::bounded(a.need("--tilt"), "--tilt", kMaxAngleDeg) : 0.0;
   o.seed = parse_seed(a);
   aimbot::tools::sense(o);
   return 0;
@@ -241,9 +258,7 @@ int cmd_world(int argc, char** argv) {
     const Args a = parse_args(argc, argv, 3, {{"--out", 1}, {"--seed", 1}});
     const std::string out = a.need("--out");
     const std::string sdf = aimbot::sim::generate_world_sdf(aimbot::sim::WorldGeneratorParams{}, parse_seed(a));
-    std::ofstream f(out);
-    if (!f) throw InputError(out + ": cannot write file");
-    f << sdf;
+    aimbot::io::write_file_atomic(out, sdf);  // a full disk is an error, not "wrote"
     std::printf("wrote %s\n", out.c_str());
     return 0;
   }
@@ -302,10 +317,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "aimbot: error: unknown command '%s' (see aimbot --help)\n", cmd.c_str());
     return 2;
   } catch (const InputError& e) {
-    std::fprintf(stderr, "aimbot: error: %s\n", e.what());
+    std::fprintf(stderr, "aimbot: error: %s\n", aimbot::printable(e.what()).c_str());
+    return 2;
+  } catch (const fs::filesystem_error& e) {
+    // A path the user gave that the system refuses (below a file, a symlink
+    // loop, no permission, a full disk): bad input, not a defect of ours.
+    std::fprintf(stderr, "aimbot: error: %s: %s\n", aimbot::printable(e.path1().string()).c_str(),
+                 aimbot::printable(e.code().message()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "aimbot: internal error: %s\n", e.what());
+    std::fprintf(stderr, "aimbot: internal error: %s\n", aimbot::printable(e.what()).c_str());
     return 3;
   }
 }

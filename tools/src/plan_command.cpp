@@ -49,7 +49,7 @@ std::string plan_json(const pl::ScanPlan& p, const std::string& map_path) {
     goals.push_back({{"x_m", g.position_m.x()}, {"y_m", g.position_m.y()}, {"base_yaw_deg", g.base_yaw_rad / kDeg}, {"shots", shots}});
   }
   j["goals"] = goals;
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string render_plan_png(const hal::OccupancyGrid& grid, const pl::ScanPlan& plan, const std::optional<Eigen::Vector2d>& start_m) {
@@ -91,6 +91,7 @@ std::string render_plan_png(const hal::OccupancyGrid& grid, const pl::ScanPlan& 
 }
 
 int plan_command(const PlanCommandOptions& o) {
+  io::make_output_dir(o.out_dir);
   pl::ScanPlanConfig cfg = pl::default_plan_config(hal::load_robot_description(default_robot_path()));
   if (!o.config_path.empty()) {
     const io::CheckedYaml y = io::CheckedYaml::load_file(o.config_path);
@@ -100,7 +101,6 @@ int plan_command(const PlanCommandOptions& o) {
   if (o.start_m) cfg.start_m = o.start_m;
   const hal::OccupancyGrid grid = io::read_map(o.map_path);
   const pl::ScanPlan plan = pl::plan_scan(grid, cfg);
-  std::filesystem::create_directories(o.out_dir);
   io::write_file_atomic(o.out_dir + "/plan.json", plan_json(plan, o.map_path));
   if (plan.status != pl::PlanStatus::kOk) throw input_error(o.map_path, "planning", std::string(pl::to_string(plan.status)) + ": " + plan.message);
   io::write_file_atomic(o.out_dir + "/plan.png", render_plan_png(grid, plan, cfg.start_m));

@@ -71,15 +71,16 @@ ReconstructOutput reconstruct_scans(std::vector<io::ScanFile> files, const stack
   }
   out.result = stack::reconstruct(scans, options);
   out.seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
-  std::filesystem::create_directories(out_dir);
+  io::make_output_dir(out_dir);
   io::write_ply(out_dir + "/model.ply", out.result.model);
   io::write_tum(out_dir + "/poses.tum", stamped(out.stamps_s, out.result.T_world_camera));
   io::write_tum(out_dir + "/poses_sequential.tum", stamped(out.stamps_s, out.result.T_world_camera_sequential));
-  io::write_file_atomic(out_dir + "/reconstruction.json", report_json(out).dump(2) + "\n");
+  io::write_file_atomic(out_dir + "/reconstruction.json", report_json(out).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   return out;
 }
 
 int reconstruct_command(const ReconstructCommandOptions& c) {
+  io::make_output_dir(c.out_dir);
   stack::ReconstructionOptions options;
   if (!c.config_path.empty()) {
     const io::CheckedYaml y = io::CheckedYaml::load_file(c.config_path);
@@ -117,7 +118,7 @@ int reconstruct_command(const ReconstructCommandOptions& c) {
               read_s, r.seconds_filter, r.seconds_register, r.seconds_refine, r.seconds_merge);
   std::printf("  wrote %s/model.ply, poses.tum, poses_sequential.tum, reconstruction.json\n", c.out_dir.c_str());
   // The JSON written by reconstruct_scans lacks the read time: rewrite it.
-  io::write_file_atomic(c.out_dir + "/reconstruction.json", report_json(out).dump(2) + "\n");
+  io::write_file_atomic(c.out_dir + "/reconstruction.json", report_json(out).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   return 0;
 }
 

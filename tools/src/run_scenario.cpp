@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "aimbot/io/atomic_file.hpp"
 #include "aimbot/eval/navigation_metrics.hpp"
 #include "aimbot/eval/report.hpp"
 #include "aimbot/hal/error.hpp"
@@ -41,7 +42,7 @@ RunRecord make_record(const Scenario& sc, const RunOptions& opt, Clock::time_poi
 // What a run writes: a rerun into the same folder must not leave the last
 // run's results beside its own. A resumed run keeps its scans and checkpoint.
 void clear_previous_outputs(const std::string& dir, bool resuming) {
-  fs::create_directories(dir);
+  io::make_output_dir(dir);
   for (const char* name : {"metrics.json", "report.html", "trajectories.png", "slam_map.png", "slam_map.yaml", "slam_map.pgm",
                            "slam_trajectory.tum", "groundtruth.tum", "odometry.tum", "robot_estimate.tum", "camera_groundtruth.tum", "plan.json",
                            "plan.png", "navigation.png", "events.txt", "goals.csv", "exploration.txt", "collisions.csv", "mission_map.png", "coverage_over_time.png", "pose_error_over_time.png", "residual_per_scan.png", "coverage_per_room.png", "model_view_1.png", "model_view_2.png",

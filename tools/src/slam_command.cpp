@@ -2,9 +2,10 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "aimbot/io/atomic_file.hpp"
 #include "aimbot/hal/replay_backend.hpp"
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/io/tum.hpp"
@@ -18,6 +19,7 @@ int slam_command(const SlamCommandOptions& o) {
   // Options first: a typo must not cost a minute of log reading.
   if (o.front_end != "graph" && o.front_end != "pipeline")
     throw InputError("command line: --front-end must be 'graph' or 'pipeline'");
+  io::make_output_dir(o.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
   hal::ReplayBackend replay = hal::ReplayBackend::open(o.log_path);
   const hal::RobotInterfaces robot = replay.interfaces();
@@ -55,26 +57,29 @@ int slam_command(const SlamCommandOptions& o) {
   const stack::GraphSlam& slam = pipeline ? pipeline->slam() : *graph;
   const auto t2 = std::chrono::steady_clock::now();
 
-  std::filesystem::create_directories(o.out_dir);
+  const auto& st = slam.stats();
+  // A log with no scan the SLAM could use (empty, one-beam scans, all ranges
+  // NaN) has no map to write: that is the log's fault, said as such.
+  if (slam.trajectory().empty() || slam.map().width == 0 || slam.map().height == 0)
+    throw input_error(o.log_path, "", "no usable laser scan (" + std::to_string(st.scans) + " scans read, " +
+                                          std::to_string(st.skipped_scans) + " skipped): nothing to map");
   io::write_tum(o.out_dir + "/trajectory.tum", slam.trajectory());
   io::write_map(slam.map(), o.out_dir + "/map.yaml");
   const double read_s = std::chrono::duration<double>(t1 - t0).count();
   const double slam_s = std::chrono::duration<double>(t2 - t1).count();
   const double span_s = replay.span_s();
-  const auto& st = slam.stats();
-  char json[1024];
-  std::snprintf(json, sizeof json,
-                "{\"log\": \"%s\", \"scans\": %zu, \"skipped_scans\": %zu, \"keyframes\": %zu, \"submaps\": %zu, "
-                "\"local_fallbacks\": %zu, \"loop_searches\": %zu, \"loop_closures\": %zu, \"optimizations\": %zu, "
-                "\"scan_graph_edges\": %zu, \"scan_graph_loop_edges\": %zu, \"scan_graph_rejected\": %zu, "
-                "\"scan_graph_unmatched\": %zu, \"scan_graph_s\": %.3f, "
-                "\"read_s\": %.3f, \"slam_s\": %.3f, \"log_span_s\": %.3f, \"real_time_factor\": %.2f}",
-                o.log_path.c_str(), st.scans, st.skipped_scans, st.keyframes, st.submaps, st.local_fallbacks,
-                st.loop_searches, st.loop_closures, st.optimizations, st.scan_graph.sequential_edges + st.scan_graph.loop_edges,
-                st.scan_graph.loop_edges, st.scan_graph.rejected, st.scan_graph.unmatched, st.scan_graph.seconds, read_s, slam_s, span_s,
-                slam_s > 0 ? span_s / slam_s : 0.0);
-  std::ofstream(o.out_dir + "/timing.json") << json << "\n";
-  std::printf("%s\n", json);
+  const nlohmann::ordered_json timing = {
+      {"log", o.log_path}, {"scans", st.scans}, {"skipped_scans", st.skipped_scans}, {"keyframes", st.keyframes},
+      {"submaps", st.submaps}, {"local_fallbacks", st.local_fallbacks}, {"loop_searches", st.loop_searches},
+      {"loop_closures", st.loop_closures}, {"optimizations", st.optimizations},
+      {"scan_graph_edges", st.scan_graph.sequential_edges + st.scan_graph.loop_edges},
+      {"scan_graph_loop_edges", st.scan_graph.loop_edges}, {"scan_graph_rejected", st.scan_graph.rejected},
+      {"scan_graph_unmatched", st.scan_graph.unmatched}, {"scan_graph_s", st.scan_graph.seconds}, {"read_s", read_s},
+      {"slam_s", slam_s}, {"log_span_s", span_s}, {"real_time_factor", slam_s > 0 ? span_s / slam_s : 0.0}};
+  // nlohmann escapes a `"` in the log's path; invalid UTF-8 becomes U+FFFD.
+  const std::string json = timing.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+  io::write_file_atomic(o.out_dir + "/timing.json", json + "\n");
+  std::printf("%s\n", json.c_str());
   return 0;
 }
 

@@ -9,7 +9,9 @@ namespace aimbot::tools {
 // Reads trajectory_tum (TUM format, stamps in the relations' time base) and
 // relations ("t1 t2 x y z roll pitch yaw"), prints slam_benchmark_json() of
 // eval::slam_benchmark with the default 1 ms stamp tolerance as one line on
-// stdout and returns 0. InputError from either file propagates.
+// stdout and returns 0, or 1 (with a line on stderr) when no relation matched
+// so nothing was measured. InputError from either file propagates, and for a
+// trajectory with two poses at one stamp.
 int slam_eval_command(const std::string& trajectory_tum, const std::string& relations);
 
 }  // namespace aimbot::tools

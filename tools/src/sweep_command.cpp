@@ -16,6 +16,7 @@
 #include <optional>
 #include <sstream>
 
+#include "aimbot/io/atomic_file.hpp"
 #include "aimbot/hal/error.hpp"
 #include "aimbot/sim/world_generator.hpp"
 #include "scenario.hpp"
@@ -77,7 +78,7 @@ std::vector<Job> make_jobs(const SweepOptions& o) {
     if (!o.worlds.empty()) {
       const sim::GeneratedWorld g = sim::generate_world(sim::WorldGeneratorParams{}, w);
       const std::string sdf = o.out_dir + "/world_" + std::to_string(w) + ".sdf";
-      std::ofstream(sdf) << g.sdf;
+      io::write_file_atomic(sdf, g.sdf);
       world_args = {"--world", sdf, "--start", std::to_string(g.start_x_m), std::to_string(g.start_y_m),
                     std::to_string(g.start_yaw_rad * 180.0 / M_PI)};
       prefix = "world " + std::to_string(w);
@@ -117,7 +118,7 @@ void write_csv(const std::string& path, const std::vector<SweepRun>& runs) {
   for (const auto& r : runs)
     for (const auto& [k, v] : r.report.metrics)
       if (std::find(names.begin(), names.end(), k) == names.end()) names.push_back(k);
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "run,exit_status,passed";
   for (const auto& n : names) f << ',' << n;
   f << '\n';
@@ -129,6 +130,7 @@ void write_csv(const std::string& path, const std::vector<SweepRun>& runs) {
     }
     f << '\n';
   }
+  io::write_file_atomic(path, f.str());
 }
 
 }  // namespace
@@ -136,7 +138,7 @@ void write_csv(const std::string& path, const std::vector<SweepRun>& runs) {
 int sweep_command(const SweepOptions& o) {
   const Scenario sc = load_scenario(o.scenario_path);  // bad input stops here, before any run
   if (o.jobs < 1 || o.jobs > 64) throw InputError("command line: --jobs must be in [1, 64]");
-  fs::create_directories(o.out_dir);
+  io::make_output_dir(o.out_dir);
   std::vector<Job> jobs = make_jobs(o);
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
@@ -166,7 +168,7 @@ int sweep_command(const SweepOptions& o) {
   for (auto& j : jobs) runs.push_back(std::move(j.run));
   const std::string summary = summarize_sweep(sc.name, runs);
   std::fputs(summary.c_str(), stdout);
-  std::ofstream(o.out_dir + "/sweep.txt") << summary;
+  io::write_file_atomic(o.out_dir + "/sweep.txt", summary);
   write_csv(o.out_dir + "/sweep.csv", runs);
   return std::all_of(runs.begin(), runs.end(), [](const SweepRun& r) { return r.passed(); }) ? 0 : 1;
 }

@@ -34,6 +34,7 @@ class CheckedYaml {
   // A required whole number in [0, max] (counts, byte offsets, steps).
   std::uint64_t count(const std::string& key, std::uint64_t max) const;
   bool boolean(const std::string& key, bool fallback) const;
+  // Strings must be valid UTF-8 (InputError naming the key otherwise).
   std::string string(const std::string& key, const std::string& fallback) const;
   std::string string(const std::string& key) const;  // required
   // A list of [x, y] pairs.
@@ -67,6 +68,7 @@ class CheckedYaml {
  private:
   CheckedYaml(std::string file, std::shared_ptr<const Node> node, std::string path);
   std::shared_ptr<const Node> get(const std::string& key) const;
+  std::string utf8_text(const std::string& value, const std::string& at) const;
   [[noreturn]] void throw_bad_choice(const std::string& key, const std::string& value, const std::string& names) const;
   std::string file_;
   std::shared_ptr<const Node> node_;

@@ -4,8 +4,23 @@
 // float or uint32), normals (nx ny nz / normal_x normal_y normal_z) when present.
 //
 // Failure: a malformed file throws InputError naming the file and the header
-// key or line (hal/error.hpp); non-finite points are dropped and counted,
-// never passed on. Writers go through a temp file + rename (atomic).
+// key or line (hal/error.hpp). Writers go through a temp file + rename (atomic).
+//
+// Points with a non-finite x, y or z (or a normal that is not finite or is
+// zero) are dropped and counted in dropped_non_finite, never passed on and
+// never an error: organised clouds (Kinect, Xtion, PCL) mark "no return" with
+// NaN, so a NaN point is valid data, not a corrupt file.
+//
+// Refused before anything is allocated (InputError naming the key):
+//  - a path that is not a regular file (missing, folder, FIFO, device);
+//  - a point count (PCD POINTS or WIDTH * HEIGHT, PLY `element vertex`) above
+//    kMaxCloudPoints, or more than the file's remaining bytes can hold (binary:
+//    count * record bytes; ASCII: at least 2 bytes per value, "0 ");
+//  - a PCD COUNT above kMaxPcdCount, or more than kMaxPcdCount scalars in all;
+//  - a PLY element before `vertex` whose records would run past the file end;
+//  - a PCD VIEWPOINT that is not a pose by checked_pose.hpp's rule: every
+//    value finite, |t| <= 1e6 m, quaternion norm within 1% of 1 (then
+//    normalised).
 #pragma once
 
 #include <cstddef>
@@ -16,6 +31,13 @@
 #include "aimbot/hal/point_cloud.hpp"
 
 namespace aimbot::io {
+
+// Far above any scan here (a 640 x 480 depth frame is 0.3 M points, the
+// Stanford bunny 40 k); 200 M points are 2.4 GB of coordinates alone.
+inline constexpr std::size_t kMaxCloudPoints = 200'000'000;
+// Values per point summed over all fields: PCL's descriptors have up to 1344
+// (SHOT1344), so 65536 leaves room.
+inline constexpr long kMaxPcdCount = 65'536;
 
 struct CloudFile {
   hal::PointCloud cloud;

@@ -73,8 +73,12 @@ constexpr float kCarmenRangeMinM = 0.0f;
 // the gzip magic) is decompressed when built with zlib.
 // Throws InputError "FILE: line N: what" for a truncated line, a beam count
 // that disagrees with the number of fields, a non-numeric field, a NaN/inf
-// pose or stamp, n <= 0; "FILE: cannot open: ..." / "FILE: read error ..."
-// for unreadable or corrupt (e.g. truncated gzip) files.
+// pose or stamp, n <= 0, a NUL byte (a binary file) or a line over 16 MB;
+// "FILE: CARMEN log not found" / "... is not a regular file ..." before
+// opening anything that is missing or not a regular file (a folder, a FIFO,
+// which would block, or a device such as /dev/zero, which never ends; see
+// hal/input_file.hpp); "FILE: line N: read error ..." for unreadable or
+// corrupt (e.g. truncated gzip) files.
 LaserLog read_carmen_log(const std::string& path);
 
 // True when read_carmen_log can read gzip'ed logs (built with zlib).
@@ -93,7 +97,8 @@ bool carmen_gzip_supported();
 // leaves only the last scan (8.8 ms after the last odometry) without odom.
 // Messages on other topics are counted in skipped_messages.
 // Throws InputError "FILE: what" when the file is not a readable bag
-// (missing, truncated, corrupt), when a topic carries another message type
+// (missing, not a regular file, checked before opening as above; truncated,
+// corrupt), when a topic carries another message type
 // or definition (md5sum), when there is no scan on scan_topic, and
 // "FILE: message K on TOPIC: what" for a scan without beams or a non-finite
 // stamp or pose.

@@ -13,14 +13,18 @@
 #include <string_view>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/input_file.hpp"
 
 namespace aimbot::io {
 
 // Calls f(line, where) for every line of a text table that is neither blank
-// nor a '#' comment; `where` is "line N". Throws InputError "FILE: cannot
+// nor a '#' comment; `where` is "line N". Throws InputError "FILE: WHAT not
+// found" / "FILE: WHAT is not a regular file ..." before opening (a FIFO
+// would block, /dev/zero never end; see hal/input_file.hpp), "FILE: cannot
 // open" or "FILE: line N: read error".
 template <class F>
-void for_each_data_line(const std::string& path, F&& f) {
+void for_each_data_line(const std::string& path, F&& f, const std::string& what = "file") {
+  require_regular_file(path, what);
   std::ifstream in(path);
   if (!in) throw input_error(path, "", std::string("cannot open: ") + std::strerror(errno));
   std::string line;

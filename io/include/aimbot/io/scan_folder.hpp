@@ -36,7 +36,9 @@ std::string write_scan(const std::string& dir, double stamp_unix_s, const hal::P
                        const Eigen::Isometry3d& T_world_camera);
 
 // Every pc_*.pcd in dir, in name (= time) order. Throws InputError naming
-// the folder (missing, no scans) or the file and header key (malformed).
+// the folder (missing, not a folder, unreadable, no scans) or the file: one
+// that is not a regular file (a FIFO or folder named pc_*.pcd is refused, not
+// skipped) or malformed (naming the header key, see cloud_io.hpp).
 std::vector<ScanFile> read_scan_folder(const std::string& dir);
 
 }  // namespace aimbot::io

@@ -2,21 +2,31 @@
 // `bmesh FILE tx ty tz qx qy qz qw` giving each scan's pose. Convention
 // (checked numerically, see ../shared/data/README.md): p_common =
 // R(q)^T p_scan + t, i.e. the conjugate of the listed quaternion. Other lines
-// (camera, comments) are skipped; a missing file gives an empty map.
+// (camera, comments) are skipped; a missing file gives an empty map. A path
+// that exists but is not a regular file (a folder, a FIFO, which would block,
+// a device such as /dev/zero, which never ends) or cannot be resolved (a
+// symlink loop, an over-long name) throws InputError naming it.
 #pragma once
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include <Eigen/Geometry>
+
+#include "aimbot/hal/input_file.hpp"
 
 namespace aimbot::io {
 
 // File name -> T_common_scan.
 inline std::map<std::string, Eigen::Isometry3d> read_stanford_conf(const std::string& path) {
   std::map<std::string, Eigen::Isometry3d> poses;
+  std::error_code ec;
+  if (!path.empty() && std::filesystem::status(path, ec).type() == std::filesystem::file_type::not_found) return poses;
+  require_regular_file(path, "Stanford .conf");
   std::ifstream in(path);
   for (std::string line; std::getline(in, line);) {
     std::istringstream ss(line);

@@ -13,10 +13,13 @@
 namespace aimbot::io {
 
 // Reads a trajectory in file order. Stamps need not increase (association
-// sorts them). Quaternions are normalised; one whose norm is far from 1
-// (|n-1| > 0.05) is rejected because it usually means swapped columns.
+// sorts them). Poses follow checked_pose.hpp: a translation beyond 1e6 m is
+// refused; quaternions are normalised, and one whose norm is more than 1%
+// from 1 is refused (it usually means swapped columns).
 // Throws InputError "FILE: line N: what" on a wrong column count, a field
-// that is not a number, a NaN/inf field or a bad quaternion; and
+// that is not a number, a NaN/inf field, a pose out of range or a bad
+// quaternion; "FILE: TUM trajectory not found" or "... is not a regular
+// file ..." before opening a missing file, folder, FIFO or device; and
 // "FILE: cannot open" if the file cannot be read.
 std::vector<hal::StampedPose> read_tum(const std::string& path);
 
