@@ -19,7 +19,7 @@ sensors:
 stack:
   localization: {mode: amcl, global_start: true, feed: ekf}
 faults:
-  kidnap: {at_s: 60, x_m: 9.0, y_m: 2.0, yaw_deg: 90, resume_waypoint: 10}
+  - {kind: kidnap, at_s: 60, x_m: 9.0, y_m: 2.0, yaw_deg: 90, resume_waypoint: 10}
 criteria:
   - {metric: amcl_converged_after_m, op: "<=", threshold: 5}
   - {metric: amcl_recovered_after_m, op: "<=", threshold: 10}

@@ -11,6 +11,7 @@ add_library(aimbot_sim
   src/imu.cpp
   src/physics.cpp
   src/simulator.cpp
+  src/faults.cpp
   src/groundtruth.cpp
   src/world_generator.cpp
   src/sim_config_yaml.cpp

@@ -34,6 +34,7 @@ aimbot_test(test_sim
   test_physics.cpp
   test_world_loading.cpp
   test_world_generator.cpp
+  test_faults.cpp
 )
 target_link_libraries(test_sim PRIVATE aimbot_sim aimbot_io aimbot_stack_odometry)
 

@@ -182,8 +182,13 @@ void BaseDynamics::step(double dt_s, double t_end_s, double left_wheel_radps, do
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     const Eigen::Vector2d& p = obstacle_positions_m[i];
     const btTransform T(btQuaternion::getIdentity(), btVector3(p.x(), p.y(), 0.5 * obstacles_[i].shape.height_m));
+    btRigidBody& body = *impl_->obstacle_bodies[i];
+    // A jump (an obstacle that appears or leaves) is a teleport, not a
+    // motion: Bullet would derive a kinematic velocity of km/s from it and
+    // fling whatever it touches. Same start and end: zero velocity.
+    if ((body.getWorldTransform().getOrigin() - T.getOrigin()).length() > 0.5) body.setInterpolationWorldTransform(T);
     impl_->motion_states[i]->setWorldTransform(T);
-    impl_->obstacle_bodies[i]->setWorldTransform(T);
+    body.setWorldTransform(T);
   }
   impl_->world.stepSimulation(dt_s, 0, dt_s);
 

@@ -82,6 +82,7 @@ void RgbdModel::render_into(const Scene& scene, const Eigen::Isometry3d& T_world
     gains.exposure = static_cast<float>(std::exp(rng.normal() * config_.exposure_log_std));
     for (int c = 0; c < 3; ++c) gains.white_balance[c] = static_cast<float>(1.0 + rng.normal() * config_.white_balance_std);
   }
+  gains.exposure *= exposure_scale_;  // an injected exposure jump (faults.hpp)
   if (gains_out) *gains_out = gains;
   const Eigen::Vector3f gain = 255.0f * gains.exposure * gains.white_balance;
 

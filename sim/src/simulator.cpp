@@ -19,6 +19,15 @@ std::int64_t period_steps(double physics_hz, double sensor_hz) {
   return std::max<std::int64_t>(1, std::llround(physics_hz / sensor_hz));
 }
 
+std::vector<MovingObstacle> with_fault_obstacles(std::vector<MovingObstacle> obstacles, const FaultSchedule& faults) {
+  for (MovingObstacle& o : faults.obstacles()) obstacles.push_back(std::move(o));
+  return obstacles;
+}
+
+// Where an obstacle waits while it is not in the world: far beyond any
+// sensor's range, apart from the others.
+Eigen::Vector2d parked(std::size_t i) { return Eigen::Vector2d(1e5 + 10.0 * static_cast<double>(i), 1e5); }
+
 double approach(double value, double target, double max_delta) {
   return value + std::clamp(target - value, -max_delta, max_delta);
 }
@@ -73,8 +82,9 @@ struct Simulator::Views {
 
 Simulator::Simulator(const World& world, const hal::RobotDescription& robot, const SimConfig& config,
                      const hal::Pose2& start, const std::vector<MovingObstacle>& obstacles)
-    : world_(world), robot_(robot), config_(config), obstacles_(obstacles), scene_(world_, shapes_of(obstacles)),
-      base_(world_, robot_, config.drive, start, obstacles, robot.T_footprint_laser().translation().z()), lidar_(config.lidar), rgbd_(config.camera),
+    : world_(world), robot_(robot), config_(config), obstacles_(with_fault_obstacles(obstacles, config.faults)),
+      scene_(world_, shapes_of(obstacles_)),
+      base_(world_, robot_, config.drive, start, obstacles_, robot.T_footprint_laser().translation().z()), lidar_(config.lidar), rgbd_(config.camera),
       rng_physics_(config.seed, 1), rng_lidar_(config.seed, 2), rng_camera_(config.seed, 3), rng_imu_(config.seed, 4),
       imu_model_(config.imu, rng_imu_), dt_s_(1.0 / config.physics_rate_hz),
       lidar_period_steps_(config.lidar.enabled ? period_steps(config.physics_rate_hz, config.lidar.rate_hz) : 0),
@@ -91,7 +101,8 @@ Simulator::Simulator(const World& world, const hal::RobotDescription& robot, con
   walk_s_.assign(obstacles_.size(), 0.0);
   walk_direction_.assign(obstacles_.size(), 1.0);
   waited_s_.assign(obstacles_.size(), 0.0);
-  for (const MovingObstacle& o : obstacles_) obstacle_at_m_.push_back(obstacle_position(o, 0.0));
+  for (std::size_t i = 0; i < obstacles_.size(); ++i)
+    obstacle_at_m_.push_back(obstacles_[i].appear_s > 0.0 || std::isfinite(obstacles_[i].leave_s) ? parked(i) : obstacle_position(obstacles_[i], 0.0));
   update_obstacles_in_scene();
   fire_sensors();  // readings at t = 0
 }
@@ -138,8 +149,12 @@ void Simulator::step() {
   // A requested frame shows the state the request was made in (the caller
   // waited for the base and the PTU to settle); it is stamped now.
   if (capture_requested_ && config_.camera.enabled) {
-    update_obstacles_in_scene();
-    render_frame();
+    if (config_.faults.camera_dropped(time())) {
+      capture_requested_ = false;  // the frame is lost: the caller must ask again
+    } else {
+      update_obstacles_in_scene();
+      render_frame();
+    }
   }
   const auto& d = robot_.limits;
   // Motors: acceleration-limited approach to the commanded twist.
@@ -154,9 +169,12 @@ void Simulator::step() {
   const hal::Pose2 before = base_.pose();
   ++step_index_;
   walk_obstacles();
-  base_.step(dt_s_, time(), left_radps, right_radps, rng_physics_, obstacle_at_m_);
+  // Slipping wheels turn (the encoders count it) but carry the base less far.
+  const double grip = 1.0 - config_.faults.slip(time());
+  base_.step(dt_s_, time(), grip * left_radps, grip * right_radps, rng_physics_, obstacle_at_m_);
   const hal::Pose2 after = base_.pose();
   distance_m_ += std::hypot(after.x_m - before.x_m, after.y_m - before.y_m);
+  apply_kidnaps(time() - dt_s_, time());
 
   const double ptu_step = robot_.ptu_speed_radps * dt_s_;
   pan_rad_ = approach(pan_rad_, pan_target_, ptu_step);
@@ -164,10 +182,27 @@ void Simulator::step() {
   fire_sensors();
 }
 
+void Simulator::apply_kidnaps(double t0_s, double t1_s) {
+  for (const Fault* f : config_.faults.kidnaps_between(t0_s, t1_s)) {
+    base_.teleport(hal::Pose2{f->to.x(), f->to.y(), f->to.z()});
+    v_actual_ = w_actual_ = 0.0;  // carried: it lands standing still
+  }
+}
+
 void Simulator::walk_obstacles() {
   const hal::Pose2 robot = base_.pose();
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     const MovingObstacle& o = obstacles_[i];
+    if (time() < o.appear_s || time() >= o.leave_s) {
+      obstacle_at_m_[i] = parked(i);
+      continue;
+    }
+    if (obstacle_at_m_[i] == parked(i)) {
+      // Someone stepping into a doorway waits until there is room: an
+      // obstacle never appears on top of the robot.
+      const Eigen::Vector2d spot = obstacle_position(o, walk_s_[i]);
+      if ((spot - Eigen::Vector2d(robot.x_m, robot.y_m)).norm() < o.shape.radius_m + robot_.body_radius_m + 0.1) continue;
+    }
     if (o.yields) {
       // Wait while the next half second of walking would come too close;
       // after a while, turn back.
@@ -218,6 +253,7 @@ void Simulator::run_until(double t_s) {
 
 void Simulator::render_frame() {
   capture_requested_ = false;
+  rgbd_.set_exposure_scale(static_cast<float>(config_.faults.exposure_gain(time())));
   T_world_camera_last_frame_ = true_T_world_camera();
   frame_ = rgbd_.render(scene_, T_world_camera_last_frame_, time(), rng_camera_, &last_gains_);
   frame_->T_base_camera = robot_.T_base_camera(pan_rad_, tilt_rad_);
@@ -227,8 +263,10 @@ void Simulator::render_frame() {
 }
 
 void Simulator::fire_sensors() {
-  const bool lidar_due = lidar_period_steps_ > 0 && step_index_ % lidar_period_steps_ == 0;
-  const bool camera_due = config_.camera.enabled && camera_period_steps_ > 0 && step_index_ % camera_period_steps_ == 0;
+  const FaultSchedule& faults = config_.faults;
+  const bool lidar_due = lidar_period_steps_ > 0 && step_index_ % lidar_period_steps_ == 0 && !faults.lidar_silent(time());
+  const bool camera_due = config_.camera.enabled && camera_period_steps_ > 0 && step_index_ % camera_period_steps_ == 0 &&
+                          !faults.camera_dropped(time());
   const bool imu_due = imu_period_steps_ > 0 && step_index_ % imu_period_steps_ == 0;
   if (lidar_due || camera_due) update_obstacles_in_scene();
   if (lidar_due) {
@@ -251,6 +289,7 @@ void Simulator::fire_sensors() {
     truth.y_m = p.y_m;
     truth.yaw_rad = p.yaw_rad;
     imu_sample_ = imu_model_.sample(truth, time(), rng_imu_);
+    imu_sample_->angular_velocity_radps.z() += faults.extra_gyro_bias_radps(time());
     digest_.add(*imu_sample_);
   }
   digest_.add(views_->drive.ticks());

@@ -37,6 +37,7 @@ void score_base(const Observer& obs, const sim::Simulator& sim, const RunRecord&
   r.set("real_time_factor", sim.time() / std::max(rec.wall_s, 1e-9));
   r.set("lidar_scans", static_cast<double>(sim.scans_taken()));
   r.set("camera_frames", static_cast<double>(sim.frames_taken()));
+  r.set("faults_injected", static_cast<double>(sim.faults_injected()));
   // The digest as two exact 32-bit halves (JSON numbers are doubles).
   r.set("sensor_digest_hi", static_cast<double>(sim.reading_digest() >> 32));
   r.set("sensor_digest_lo", static_cast<double>(sim.reading_digest() & 0xFFFFFFFFu));
@@ -157,6 +158,7 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
     r.set("tour_stops_moved", t ? t->stats().stops_moved : 0);
     r.set("tour_shots", t ? t->stats().shots_taken : 0);
     r.set("tour_shots_failed", t ? t->stats().shots_failed : 0);
+    r.set("tour_shots_retried", t ? t->stats().shots_retried : 0);
   }
   if (scoring)
     scoring->finish(T_world_map, truth_grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), r, &rec.images);

@@ -216,8 +216,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     }
     if (scoring && observer.scan_saved_now()) scoring->record(*sim.last_rendered_frame(), sim.true_T_world_camera_at_last_frame());
     if (!kidnapped && sc.kidnap.at_s >= 0 && sim.time() >= sc.kidnap.at_s) {
-      kidnapped = true;
-      sim.teleport(sc.kidnap.to);
+      kidnapped = true;  // the simulator carried the robot away
       observer.kidnapped();
       if (scripted) scripted->resume_at(static_cast<std::size_t>(sc.kidnap.resume_waypoint));
     }

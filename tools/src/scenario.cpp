@@ -7,6 +7,7 @@
 #include "aimbot/hal/error.hpp"
 #include "aimbot/hal/robot_interfaces.hpp"
 #include "aimbot/io/checked_yaml.hpp"
+#include "aimbot/sim/faults.hpp"
 #include "aimbot/sim/sim_config_yaml.hpp"
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/stack/planning/scan_plan_yaml.hpp"
@@ -99,13 +100,16 @@ void read_tasks(const CheckedYaml& y, Scenario& s) {
   if (s.robot_drives() && s.capture.every_m > 0.0) throw input_error(s.path, "sensors.camera.capture_every_m", "scripted captures need a scripted drive");
 }
 
+// The simulator applies every fault; the run notes the first kidnapping for
+// the localization judge and the scripted drive.
 void read_faults(const CheckedYaml& y, Scenario& s) {
-  const CheckedYaml f = y.child("faults");
-  if (!f.has("kidnap")) return;
-  const CheckedYaml k = f.child("kidnap");
-  s.kidnap.at_s = k.number("at_s", 0.0, 1e6);
-  s.kidnap.to = {k.number("x_m", -1e4, 1e4), k.number("y_m", -1e4, 1e4), k.number("yaw_deg", 0.0, -360.0, 360.0) * M_PI / 180.0};
-  s.kidnap.resume_waypoint = k.integer("resume_waypoint", 0, 0, 100000);
+  s.sim.faults = sim::read_faults(y);
+  for (const sim::Fault& f : s.sim.faults.faults)
+    if (f.kind == sim::FaultKind::kKidnap) {
+      s.kidnap.at_s = f.at_s;
+      s.kidnap.resume_waypoint = f.resume_waypoint;
+      break;
+    }
 }
 
 void read_reconstruction(const CheckedYaml& y, Scenario& s) {
@@ -165,7 +169,7 @@ Scenario load_scenario(const std::string& path) {
   s.robot.drive = s.robot_drives();
   if (s.backend == hal::BackendKind::kReplay && (s.robot_drives() || s.scripted()))
     throw input_error(path, "backend", "a log cannot be driven: replay scenarios take no drive, stops, goals or tour");
-  if (s.kidnap.at_s >= 0 && s.backend != hal::BackendKind::kSim) throw input_error(path, "faults.kidnap", "needs the simulator");
+  if (!s.sim.faults.faults.empty() && s.backend != hal::BackendKind::kSim) throw input_error(path, "faults", "needs the simulator");
 
   for (const CheckedYaml& o : y.child_list("obstacles")) s.obstacles.push_back(sim::read_obstacle(o));
   for (const CheckedYaml& c : y.child_list("criteria")) {

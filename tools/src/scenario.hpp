@@ -63,10 +63,10 @@ struct MissionSpec {
   stack::robot::MissionOptions options;
 };
 
-// Events the harness injects (issue 14 brings more kinds).
+// The first kidnapping of the scenario's faults (sim/faults.hpp), which the
+// judge and a scripted drive must know of.
 struct KidnapFault {
   double at_s = -1.0;  // <0: none
-  hal::Pose2 to;
   int resume_waypoint = 0;
 };
 

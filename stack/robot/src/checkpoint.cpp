@@ -51,7 +51,8 @@ std::string yaml_of(const RobotCheckpoint& c) {
   const ScanTourStats& t = c.tour.stats;
   s += "tour:\n  stop: " + std::to_string(c.tour.stop) + "\n  shot: " + std::to_string(c.tour.shot) +
        "\n  stops_reached: " + std::to_string(t.stops_reached) + "\n  stops_skipped: " + std::to_string(t.stops_skipped) + "\n  stops_moved: " + std::to_string(t.stops_moved) +
-       "\n  shots_taken: " + std::to_string(t.shots_taken) + "\n  shots_failed: " + std::to_string(t.shots_failed) + "\n  skipped: [";
+       "\n  shots_taken: " + std::to_string(t.shots_taken) + "\n  shots_failed: " + std::to_string(t.shots_failed) +
+       "\n  shots_retried: " + std::to_string(t.shots_retried) + "\n  skipped: [";
   for (std::size_t i = 0; i < t.skipped.size(); ++i) s += (i ? ", " : "") + quoted(t.skipped[i]);
   s += "]\n  stops:\n";
   for (const ScanStop& stop : c.stops) {
@@ -108,6 +109,7 @@ RobotCheckpoint parse(const io::CheckedYaml& y) {
   c.tour.stats.stops_moved = count(t, "stops_moved");
   c.tour.stats.shots_taken = count(t, "shots_taken");
   c.tour.stats.shots_failed = count(t, "shots_failed");
+  c.tour.stats.shots_retried = count(t, "shots_retried");
   c.tour.stats.skipped = t.strings("skipped");
   for (const io::CheckedYaml& s : t.child_list("stops")) {
     ScanStop stop;

@@ -42,7 +42,7 @@ void RobotProgram::maybe_checkpoint() {
     const TourProgress p = tour_->progress();
     const auto same = [](const TourProgress& a, const TourProgress& b) {
       return a.stop == b.stop && a.shot == b.shot && a.stats.shots_taken == b.stats.shots_taken &&
-             a.stats.shots_failed == b.stats.shots_failed && a.stats.stops_skipped == b.stats.stops_skipped;
+             a.stats.shots_failed == b.stats.shots_failed && a.stats.shots_retried == b.stats.shots_retried && a.stats.stops_skipped == b.stats.stops_skipped;
     };
     if (checkpointed_ && same(*checkpointed_, p)) return;
   }

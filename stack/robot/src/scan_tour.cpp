@@ -105,13 +105,20 @@ void ScanTour::step(RobotActions& robot) {
       if (robot.camera_still() && robot.now() - settle_from_s_ >= settle_s_) {
         robot.capture_scan();
         capture_from_s_ = robot.now();
+        capture_attempt_ = 1;
         phase_ = Phase::kCapture;
       }
       break;
     case Phase::kCapture:
       if (robot.capture_pending()) {
-        // A camera that never delivers does not hold the tour for ever.
         if (robot.now() - capture_from_s_ < kCaptureTimeout_s) break;
+        if (capture_attempt_ < kCaptureAttempts) {
+          ++capture_attempt_;
+          ++stats_.shots_retried;
+          robot.capture_scan();
+          capture_from_s_ = robot.now();
+          break;
+        }
         ++stats_.shots_failed;
       } else {
         ++stats_.shots_taken;

@@ -10,6 +10,7 @@
 // and the wheels keep turning (they slip), as on the real robot.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct MovingObstacle {
   bool yields = true;
   double yield_gap_m = 0.15;
   double yield_patience_s = 3.0;
+  // Present only over [appear_s, leave_s) of simulated time (a person who
+  // steps into a doorway, a door that shuts); elsewhere it is out of the world.
+  double appear_s = 0.0;
+  double leave_s = std::numeric_limits<double>::infinity();
 };
 
 // Where a moving obstacle is after walking for walk_s (a pure function, so

@@ -81,6 +81,9 @@ class RgbdModel {
   // hit within 1.5 x range_max_m.
   void true_depth(const Scene& scene, const Eigen::Isometry3d& T_world_optical, std::vector<float>& depth_m) const;
 
+  // A factor on every later frame's exposure (an injected fault; 1 = none).
+  void set_exposure_scale(float scale) { exposure_scale_ = scale; }
+
  private:
   CameraConfig config_;
   hal::CameraIntrinsics intrinsics_;
@@ -88,6 +91,7 @@ class RgbdModel {
   std::vector<int> pixel_of_ray_;                    // tile order -> row-major index
   std::vector<float> inv_norm_;                      // 1 / |direction|
   std::vector<float> z_of_disparity_step_;           // depth of each 1/sub px step
+  float exposure_scale_ = 1.0f;
 };
 
 // An area where the magnetometer's yaw is pulled off by steel in the walls.

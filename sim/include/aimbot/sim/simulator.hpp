@@ -16,6 +16,7 @@
 #include "aimbot/hal/interfaces.hpp"
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/hal/robot_interfaces.hpp"
+#include "aimbot/sim/faults.hpp"
 #include "aimbot/sim/physics.hpp"
 #include "aimbot/sim/reading_digest.hpp"
 #include "aimbot/sim/scene.hpp"
@@ -32,6 +33,7 @@ struct SimConfig {
   CameraConfig camera;
   ImuConfig imu;
   DriveConfig drive;
+  FaultSchedule faults;  // injected faults (none by default)
 };
 
 // Where a simulated run stood, for one that continues it (a mission resumed
@@ -51,6 +53,7 @@ class Simulator : public hal::Backend {
  public:
   Simulator(const World& world, const hal::RobotDescription& robot, const SimConfig& config, const hal::Pose2& start,
             const std::vector<MovingObstacle>& obstacles = {});
+  // Fault-injected obstacles (people, shut doors) follow `obstacles`.
   ~Simulator() override;
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -105,6 +108,12 @@ class Simulator : public hal::Backend {
   double true_distance_m() const { return distance_m_; }
   const ColourGains& last_colour_gains() const { return last_gains_; }
   std::size_t scans_taken() const { return scans_taken_; }
+  // Injected faults that have begun by now.
+  std::size_t faults_injected() const {
+    std::size_t n = 0;
+    for (const Fault& f : config_.faults.faults) n += f.at_s <= time() ? 1 : 0;
+    return n;
+  }
   std::size_t frames_taken() const { return frames_taken_; }
   const Scene& scene() const { return scene_; }
   const hal::RobotDescription& robot() const { return robot_; }
@@ -117,6 +126,7 @@ class Simulator : public hal::Backend {
   void walk_obstacles();
   void fire_sensors();
   void render_frame();
+  void apply_kidnaps(double t0_s, double t1_s);
 
   World world_;
   hal::RobotDescription robot_;

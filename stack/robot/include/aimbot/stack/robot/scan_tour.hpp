@@ -56,7 +56,8 @@ class RobotActions {
 struct ScanTourStats {
   int stops = 0, stops_reached = 0, stops_skipped = 0, shots_taken = 0;
   int stops_moved = 0;  // taken from a nearby place (theirs occupied)
-  int shots_failed = 0;  // no frame within kCaptureTimeout_s of the request
+  int shots_failed = 0;  // no frame in kCaptureAttempts requests of kCaptureTimeout_s each
+  int shots_retried = 0;  // requests asked again after a timeout
   std::vector<std::string> skipped;  // "stop i: reason"
 };
 
@@ -73,6 +74,9 @@ inline constexpr int kMaxStopMoves = 3;
 
 // How long a shot waits for its frame before it is counted as failed.
 inline constexpr double kCaptureTimeout_s = 5.0;
+// A frame lost once (a dropped USB transfer) is asked for again; a camera
+// that stays silent does not hold the tour for ever.
+inline constexpr int kCaptureAttempts = 3;
 
 class ScanTour {
  public:
@@ -102,6 +106,7 @@ class ScanTour {
   int moves_ = 0;  // of this stop
   Phase phase_ = Phase::kStart;
   hal::Stamp settle_from_s_ = 0.0, capture_from_s_ = 0.0;
+  int capture_attempt_ = 0;  // of the current shot
   ScanTourStats stats_;
 };
 
