@@ -1,7 +1,8 @@
 // Pairwise registration: known poses recovered from perturbed starts on
-// synthetic scenes (small_gicp's test style), the colour gate and its table,
-// the closed-form SVD fit, the real bunny pair, and bad input reported as a
-// fallback (never a crash, never a silent acceptance).
+// synthetic scenes (small_gicp's test style), the closed-form SVD fit, the
+// real bunny pair, the scales chosen from the data, bad input reported as a
+// fallback and wrong results judged not converged (never a crash, never a
+// silent acceptance). The colour gate: test_colour_registration.cpp.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +16,6 @@
 #include "aimbot/io/cloud_io.hpp"
 #include "aimbot/io/stanford_conf.hpp"
 #include "aimbot/stack/cloud_ops.hpp"
-#include "aimbot/stack/color_gate.hpp"
 #include "aimbot/stack/registration.hpp"
 #include "aimbot/stack/rigid_fit.hpp"
 #include "registration_test_util.hpp"
@@ -24,46 +24,13 @@
 namespace {
 
 using aimbot::hal::PointCloud;
-using aimbot::hal::Rgb8;
 namespace st = aimbot::stack;
 
 using aimbot::test::pose;
 using aimbot::test::rot_err_deg;
 using aimbot::test::trans_err_m;
 
-// A room corner (floor + two walls, 2 x 2 m) with a box and a ball on the
-// floor: constrains all six degrees of freedom. Colour varies with position.
-PointCloud corner_scene(double spacing_m, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> noise(0.0f, 0.001f);
-  PointCloud c;
-  auto add = [&](const Eigen::Vector3f& p) {
-    c.points.push_back(p + Eigen::Vector3f(noise(rng), noise(rng), noise(rng)));
-    c.colors.emplace_back(static_cast<std::uint8_t>(100 + 60 * p.x()), static_cast<std::uint8_t>(80 + 70 * p.y()),
-                          static_cast<std::uint8_t>(60 + 80 * p.z()));
-  };
-  const int n = static_cast<int>(2.0 / spacing_m);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const float u = static_cast<float>(i * spacing_m), v = static_cast<float>(j * spacing_m);
-      add({u, v, 0.0f});          // floor
-      add({0.0f, u, v});          // wall x = 0
-      add({u, 0.0f, v});          // wall y = 0
-    }
-  for (int i = 0; i < n / 4; ++i)  // box 0.5 m at (1, 1): its top and two sides
-    for (int j = 0; j < n / 4; ++j) {
-      const float u = static_cast<float>(i * spacing_m), v = static_cast<float>(j * spacing_m);
-      add({1.0f + u, 1.0f + v, 0.5f});
-      add({1.0f, 1.0f + u, v});
-      add({1.0f + u, 1.0f, v});
-    }
-  for (int k = 0; k < 2000; ++k) {  // ball r = 0.2 m at (0.5, 1.5, 0.2)
-    Eigen::Vector3f d(noise(rng), noise(rng), noise(rng));
-    d = d.normalized() * 0.2f;
-    add(Eigen::Vector3f(0.5f, 1.5f, 0.2f) + d);
-  }
-  return c;
-}
+using aimbot::test::corner_scene;
 
 TEST(Registration, FastRecoversKnownPosesFromPerturbedStarts) {
   const PointCloud target = corner_scene(0.01, 1);
@@ -111,58 +78,6 @@ TEST(Registration, PclGicpAndColorIcpRecoverASmallOffset) {
     EXPECT_LT(rot_err_deg(r.T_target_source, T_true), 0.5) << st::to_string(m);
     EXPECT_LT(trans_err_m(r.T_target_source, T_true), 0.01) << st::to_string(m);
   }
-}
-
-TEST(ColorGate, RejectsHueOrSaturationMismatchIgnoresIntensity) {
-  const st::ColorGate gate;  // 20 deg, 0.2, greys below 0.15
-  auto hs = [](int r, int g, int b) { return st::hue_saturation(static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b)); };
-  EXPECT_TRUE(gate.compatible(hs(200, 20, 20), hs(100, 10, 10)));   // same red, half the intensity
-  EXPECT_FALSE(gate.compatible(hs(200, 20, 20), hs(20, 200, 20)));  // red vs green
-  EXPECT_FALSE(gate.compatible(hs(200, 20, 20), hs(200, 150, 150)));  // red vs pink: saturation 0.9 vs 0.25
-  EXPECT_TRUE(gate.compatible(hs(250, 5, 20), hs(250, 20, 5)));     // hue wraps at 0/360 deg
-  EXPECT_TRUE(gate.compatible(hs(128, 128, 128), hs(30, 31, 30)));   // greys: hue not compared
-}
-
-TEST(ColorGate, TableMatchesAnIndependentHsvComputation) {
-  // Float HSV by the textbook formula (not the table's integer code path).
-  int worst_hue = 0, worst_sat = 0;
-  for (std::uint32_t rgb = 0; rgb < (1u << 24); rgb += 7) {
-    const int r = static_cast<int>(rgb >> 16), g = static_cast<int>((rgb >> 8) & 255), b = static_cast<int>(rgb & 255);
-    const double mx = std::max({r, g, b}), mn = std::min({r, g, b}), c = mx - mn;
-    double h = 0;
-    if (c > 0) {
-      if (mx == r) h = 60.0 * std::fmod((g - b) / c + 6.0, 6.0);
-      else if (mx == g) h = 60.0 * ((b - r) / c + 2.0);
-      else h = 60.0 * ((r - g) / c + 4.0);
-    }
-    const double s = mx > 0 ? c / mx : 0.0;
-    const st::HueSat t = st::hue_saturation(static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b));
-    EXPECT_EQ(t, st::hue_saturation_direct(static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b)));
-    int dh = std::abs(t.hue - static_cast<int>(std::lround(h * 256.0 / 360.0)) % 256);
-    if (c > 0) worst_hue = std::max(worst_hue, std::min(dh, 256 - dh));
-    worst_sat = std::max(worst_sat, std::abs(t.saturation - static_cast<int>(std::lround(s * 255.0))));
-  }
-  EXPECT_LE(worst_hue, 1);
-  EXPECT_LE(worst_sat, 1);
-}
-
-TEST(ColorIcp, MismatchedColoursAreRejectedNotMatched) {
-  // Same geometry, every target point green, every source point red: with
-  // colour every pair is rejected and the method reports it; without colour
-  // it registers. So the gate provably acts on the pairs.
-  PointCloud target = corner_scene(0.02, 6), source = aimbot::hal::transformed(target, pose(0, 0, 2, 0.01, 0, 0));
-  for (auto& c : target.colors) c = Rgb8(20, 200, 20);
-  for (auto& c : source.colors) c = Rgb8(200, 20, 20);
-  st::RegistrationOptions o;
-  o.method = st::RegistrationMethod::ColorIcp;
-  const auto r = st::register_clouds(source, target, Eigen::Isometry3d::Identity(), o);
-  EXPECT_FALSE(r.converged);
-  EXPECT_NE(r.failure.find("rejected by colour"), std::string::npos) << r.failure;
-  EXPECT_TRUE(r.T_target_source.isApprox(Eigen::Isometry3d::Identity()));
-  o.use_color = false;
-  const auto g = st::register_clouds(source, target, Eigen::Isometry3d::Identity(), o);
-  EXPECT_TRUE(g.converged) << g.failure;
-  EXPECT_NE(g.note.find("geometry only"), std::string::npos);
 }
 
 TEST(RigidFit, SvdMatchesTheTruthAndBeatsEveryNearbyPose) {
@@ -262,6 +177,11 @@ TEST(CloudOps, VoxelGridAndNormals) {
 }
 
 
+// The bunny from identity (34 deg off) and three starts 10 deg / 5 cm off,
+// at the bunny's scale given (2 mm, 5 cm) and at the scales chosen from the
+// data; and the methods that can stop in a wrong minimum there (point-to-
+// point ICP, PCL GICP a few degrees off) are then not converged: converged
+// means within 0.5 deg / 1 mm.
 TEST(Registration, BunnyFromIdentityAndPerturbedStarts) {
   const auto reg = aimbot::test::data_dir() / "registration";
   if (!std::filesystem::exists(reg / "bun045.ply") || !std::filesystem::exists(reg / "bun.conf"))
@@ -271,9 +191,11 @@ TEST(Registration, BunnyFromIdentityAndPerturbedStarts) {
   const auto conf = aimbot::io::read_stanford_conf((reg / "bun.conf").string());
   const Eigen::Isometry3d gt = conf.at("bun000.ply").inverse() * conf.at("bun045.ply");
   ASSERT_NEAR(Eigen::AngleAxisd(gt.linear()).angle() * 180 / M_PI, 34.28, 0.05);
-  st::RegistrationOptions o;
-  o.voxel_m = 0.002;
-  o.max_correspondence_m = 0.05;
+  const auto scales = st::choose_registration_scales(source, target);
+  EXPECT_GT(scales.voxel_m, 0.0005);  // about 1 mm: twice the scans' 0.5 mm spacing
+  EXPECT_LT(scales.voxel_m, 0.003);
+  EXPECT_GT(scales.max_correspondence_m, 0.07);  // half the 0.2 m bunny
+  EXPECT_LT(scales.max_correspondence_m, 0.15);
   std::mt19937 rng(3);
   std::normal_distribution<double> n01;
   std::vector<Eigen::Isometry3d> starts = {Eigen::Isometry3d::Identity()};
@@ -282,11 +204,86 @@ TEST(Registration, BunnyFromIdentityAndPerturbedStarts) {
     const Eigen::Vector3d dir = Eigen::Vector3d(n01(rng), n01(rng), n01(rng)).normalized();
     starts.push_back(Eigen::Translation3d(0.05 * dir) * Eigen::AngleAxisd(10.0 * M_PI / 180, axis) * gt);
   }
-  for (const auto& init : starts) {
-    const auto r = st::register_clouds(source, target, init, o);
-    EXPECT_TRUE(r.converged) << r.failure;
-    EXPECT_LE(rot_err_deg(r.T_target_source, gt), 0.5);
-    EXPECT_LE(trans_err_m(r.T_target_source, gt), 0.001);
+  struct Run {
+    st::RegistrationMethod method;
+    double voxel_m, max_correspondence_m;
+    bool must_converge;
+  };
+  // PCL GICP at 2 mm: at 1 mm it takes seconds.
+  const Run runs[] = {{st::RegistrationMethod::Fast, 0.002, 0.05, true},
+                      {st::RegistrationMethod::Fast, scales.voxel_m, scales.max_correspondence_m, true},
+                      {st::RegistrationMethod::ColorIcp, scales.voxel_m, scales.max_correspondence_m, false},
+                      {st::RegistrationMethod::PclGicp, 0.002, scales.max_correspondence_m, false}};
+  for (std::size_t s = 0; s < starts.size(); ++s)
+    for (const auto& run : runs) {
+      if (!run.must_converge && s > 2) continue;
+      st::RegistrationOptions o;
+      o.method = run.method;
+      o.voxel_m = run.voxel_m;
+      o.max_correspondence_m = run.max_correspondence_m;
+      const auto r = st::register_clouds(source, target, starts[s], o);
+      const std::string what = std::string(st::to_string(run.method)) + " at " + std::to_string(run.voxel_m) + " m, start " + std::to_string(s);
+      if (run.must_converge) {
+        EXPECT_TRUE(r.converged) << what << ": " << r.failure << " / " << r.note;
+      }
+      if (!r.converged) continue;
+      EXPECT_LE(rot_err_deg(r.T_target_source, gt), 0.5) << what;
+      EXPECT_LE(trans_err_m(r.T_target_source, gt), 0.001) << what;
+    }
+}
+
+// The scales follow the data: a cloud ten times smaller gets ten times
+// smaller scales; a 2 m room corner at 1 cm gets centimetres.
+TEST(Registration, ScalesComeFromTheData) {
+  const PointCloud room = corner_scene(0.01, 9);
+  PointCloud small = room;
+  for (auto& p : small.points) p *= 0.1f;
+  const auto a = st::choose_registration_scales(room, room), b = st::choose_registration_scales(small, small);
+  EXPECT_NEAR(a.spacing_m, 0.01, 0.003);
+  EXPECT_GT(a.voxel_m, 0.015);
+  EXPECT_LT(a.voxel_m, 0.04);
+  EXPECT_NEAR(a.max_correspondence_m, a.extent_m / 2, 1e-9);
+  EXPECT_NEAR(b.voxel_m / a.voxel_m, 0.1, 0.002);
+  EXPECT_NEAR(b.max_correspondence_m / a.max_correspondence_m, 0.1, 0.002);
+  EXPECT_EQ(st::choose_registration_scales(PointCloud{}, room).voxel_m, 0.0);
+}
+
+// What the data cannot support is not converged, whatever the residuals: a
+// plane slid along itself (degenerate; accepted only for a caller that
+// fills the free directions from its prior, as the reconstruction does) and
+// a start whose walls are out of reach (the floor alone matches).
+TEST(Registration, JudgementRejectsWhatTheDataCannotSupport) {
+  PointCloud floor;
+  for (int i = 0; i < 150; ++i)
+    for (int j = 0; j < 150; ++j) floor.points.emplace_back(0.01f * i, 0.01f * j, 0.0f);
+  const Eigen::Isometry3d slide = pose(0, 0, 3, 0.05, 0.02, 0);
+  st::RegistrationOptions o;
+  o.accept_degenerate = false;
+  const auto plane = st::register_clouds(aimbot::hal::transformed(floor, slide.inverse()), floor, Eigen::Isometry3d::Identity(), o);
+  EXPECT_FALSE(plane.converged);
+  EXPECT_NE(plane.failure.find("degenerate"), std::string::npos) << plane.failure;
+  EXPECT_EQ(plane.degenerate_directions, 3);
+  EXPECT_TRUE(plane.T_target_source.isApprox(Eigen::Isometry3d::Identity()));
+  o.accept_degenerate = true;
+  const auto prior = st::register_clouds(aimbot::hal::transformed(floor, slide.inverse()), floor, Eigen::Isometry3d::Identity(), o);
+  EXPECT_TRUE(prior.converged) << prior.failure;
+  EXPECT_EQ(prior.degenerate_directions, 3);
+  // 35 deg about the corner and 0.4 m: with a 10 cm search and no extra
+  // starts only the floor can match.
+  const PointCloud scene = corner_scene(0.02, 10);
+  const Eigen::Isometry3d far = pose(0, 0, 35, 0.4, -0.3, 0);
+  st::RegistrationOptions strict;
+  strict.fast_search_deg = 0;
+  strict.min_direction_share = 0.15;
+  strict.accept_degenerate = false;
+  for (const auto m : {st::RegistrationMethod::Fast, st::RegistrationMethod::ColorIcp, st::RegistrationMethod::PclGicp}) {
+    strict.method = m;
+    const auto r = st::register_clouds(aimbot::hal::transformed(scene, far.inverse()), scene, Eigen::Isometry3d::Identity(), strict);
+    EXPECT_TRUE(!r.converged || (rot_err_deg(r.T_target_source, far) < 0.5 && trans_err_m(r.T_target_source, far) < 0.01))
+        << st::to_string(m) << ": converged " << rot_err_deg(r.T_target_source, far) << " deg off";
+    if (!r.converged) {
+      EXPECT_TRUE(r.T_target_source.isApprox(Eigen::Isometry3d::Identity())) << st::to_string(m);
+    }
   }
 }
 

@@ -14,6 +14,9 @@ add_library(aimbot_stack_registration
   src/rigid_fit.cpp
   src/color_icp.cpp
   src/pcl_gicp.cpp
+  src/judge.cpp
+  src/judge_cloud.cpp
+  src/scales.cpp
 )
 target_include_directories(aimbot_stack_registration PUBLIC include)
 target_include_directories(aimbot_stack_registration SYSTEM PRIVATE ${AIMBOT_PCL_INCLUDE_DIR})

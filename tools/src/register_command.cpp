@@ -1,6 +1,7 @@
 // `aimbot register` (see register_command.hpp).
 #include "register_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -52,24 +53,42 @@ std::string format_transform(const Eigen::Isometry3d& T) {
 }
 
 int register_command(const RegisterCommandOptions& o) {
-  if (!(o.voxel_m >= 0 && o.voxel_m <= 1.0)) throw InputError("command line: --voxel must be in [0, 1] m");
-  if (!(o.max_correspondence_m > 0 && o.max_correspondence_m <= 10.0))
+  const bool auto_voxel = std::isnan(o.voxel_m), auto_distance = std::isnan(o.max_correspondence_m);
+  if (!auto_voxel && !(o.voxel_m >= 0 && o.voxel_m <= 1.0)) throw InputError("command line: --voxel must be in [0, 1] m");
+  if (!auto_distance && !(o.max_correspondence_m > 0 && o.max_correspondence_m <= 10.0))
     throw InputError("command line: --max-distance must be in (0, 10] m");
   if (!(o.colour_weight >= 0 && o.colour_weight < 1)) throw InputError("command line: --colour-weight must be in [0, 1)");
   stack::RegistrationOptions options;
   options.method = stack::parse_registration_method(o.method, "command line: --method");
-  options.voxel_m = o.voxel_m;
-  options.max_correspondence_m = o.max_correspondence_m;
   options.colour_weight = o.colour_weight;
+  // Stricter than the library's defaults: nothing after the command fills an
+  // unconstrained direction from a prior, checks the correction against
+  // odometry or verifies the result against other views.
+  options.accept_degenerate = false;
+  options.verify_restart = true;        // a corridor's flat direction shows only then
+  options.min_direction_share = 0.15;   // a start too far off: the floor matched, the walls out of reach
+  options.max_plane_rmse_ratio = 0.35;  // raw depth's noise lets a wrong pose fit nearly as well as a right one
   const Eigen::Isometry3d init = o.init_path.empty() ? Eigen::Isometry3d::Identity() : read_transform_file(o.init_path);
   const io::CloudFile source = io::read_cloud(o.source_path), target = io::read_cloud(o.target_path);
+  const stack::RegistrationScales scales =
+      auto_voxel || auto_distance ? stack::choose_registration_scales(source.cloud, target.cloud) : stack::RegistrationScales{};
+  options.voxel_m = auto_voxel ? scales.voxel_m : o.voxel_m;
+  // A given voxel bounds the automatic search radius from below (the
+  // coarsest pyramid level must hold more than one cell).
+  options.max_correspondence_m = auto_distance ? std::max(scales.max_correspondence_m, 2.5 * options.voxel_m) : o.max_correspondence_m;
+  if (!(options.max_correspondence_m > 0)) options.max_correspondence_m = stack::RegistrationOptions{}.max_correspondence_m;
   const stack::RegistrationResult r = stack::register_clouds(source.cloud, target.cloud, init, options);
   io::write_file_atomic(o.out_path, format_transform(r.T_target_source));
   std::printf("method %s: source %zu points (%zu non-finite dropped), target %zu points (%zu dropped)\n",
               stack::to_string(options.method), source.cloud.size(), source.dropped_non_finite, target.cloud.size(),
               target.dropped_non_finite);
-  std::printf("converged %s\niterations %d\ninlier_ratio %.4f\nrmse_m %.6f\nseconds %.4f\n", r.converged ? "yes" : "no",
-              r.iterations, r.inlier_ratio, r.rmse_m, r.seconds);
+  std::printf("scales voxel_m %.6g (%s) max_distance_m %.6g (%s)", options.voxel_m, auto_voxel ? "from the data" : "given",
+              options.max_correspondence_m, auto_distance ? "from the data" : "given");
+  if (auto_voxel || auto_distance) std::printf(": median spacing %.6g m, extent %.6g m", scales.spacing_m, scales.extent_m);
+  std::printf("\nconverged %s\niterations %d\ninlier_ratio %.4f\nrmse_m %.6f\nplane_rmse_m %.6f\ndirection_share %.3f\n"
+              "degenerate_directions %d\nmotion_m %.6f (allowed %.6f)\nseconds %.4f\n",
+              r.converged ? "yes" : "no", r.iterations, r.inlier_ratio, r.rmse_m, r.plane_rmse_m, r.direction_share,
+              r.degenerate_directions, r.motion_m, r.allowed_motion_m, r.seconds);
   if (!r.note.empty()) std::printf("note %s\n", r.note.c_str());
   if (!r.converged) std::printf("failure %s (wrote the initial guess to %s)\n", r.failure.c_str(), o.out_path.c_str());
   else std::printf("wrote %s\n", o.out_path.c_str());

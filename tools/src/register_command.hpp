@@ -2,14 +2,20 @@
 // [--max-distance M] [--colour-weight W] --out FILE`: registers two clouds (PLY or PCD) and writes
 // the 4x4 source-to-target transform (p_target = T p_source) as four lines of
 // four numbers. --init reads the same format as the initial guess (default
-// identity).
+// identity). Without --voxel / --max-distance the scales come from the data
+// (stack::choose_registration_scales: a 15 cm scan gets millimetres, a room
+// centimetres); the chosen ones are printed either way. Every method's
+// result is judged (registration.hpp), and here a degenerate one (a plane,
+// a corridor) fails too: the command has no prior to fill the free
+// directions with.
 //
-// Exit status: 0 converged; 1 not converged: the fallback (the initial guess)
-// is still written to --out, so a pipeline always has a pose, and the failure
-// is printed; 2 bad input (InputError: unreadable cloud, malformed transform
-// file, unknown method, bad number).
+// Exit status: 0 converged and judged right; 1 not: the fallback (the
+// initial guess) is still written to --out, so a pipeline always has a pose,
+// and the reason is printed; 2 bad input (InputError: unreadable cloud,
+// malformed transform file, unknown method, bad number).
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -21,8 +27,10 @@ namespace aimbot::tools {
 struct RegisterCommandOptions {
   std::string source_path, target_path, init_path, out_path;
   std::string method = "fast";
-  double voxel_m = 0.02;
-  double max_correspondence_m = 0.10;
+  // kAuto (NaN, which no flag can give): chosen from the data.
+  static constexpr double kAuto = std::numeric_limits<double>::quiet_NaN();
+  double voxel_m = kAuto;
+  double max_correspondence_m = kAuto;
   double colour_weight = stack::RegistrationOptions{}.colour_weight;  // fast: 0 = geometric only
 };
 

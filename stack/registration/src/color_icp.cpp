@@ -65,10 +65,7 @@ RegistrationResult register_color_icp(const PointCloud& source_in, const PointCl
       break;
     }
   }
-  res.T_target_source = T;
-  const Fit fit = evaluate_fit(source.points, tree, T, inlier_distance(o));
-  res.inlier_ratio = fit.inlier_ratio;
-  res.rmse_m = fit.rmse_m;
+  res.T_target_source = T;  // judged by register_clouds
   if (colour) res.note = std::to_string(colour_rejected) + " of " + std::to_string(sample.size()) + " sampled pairs rejected by colour";
   if (!res.converged) res.failure = "ICP did not converge in " + std::to_string(o.max_iterations) + " iterations";
   return res;

@@ -21,15 +21,15 @@ struct PyramidRun {
   int iterations = 0;
   bool converged = false;
   bool degenerate = false;
-  Fit fit;
+  Judgement judged;
 };
 
 PyramidRun run_pyramid(const std::vector<GicpLevel>& src, const std::vector<GicpLevel>& tgt, const Eigen::Isometry3d& init,
-                       const RegistrationOptions& o) {
+                       const RegistrationOptions& o, const Judge& judge, double search_rad) {
   PyramidRun r;
   r.T = init;
   const int n = static_cast<int>(src.size());
-  const double d_fine = inlier_distance(o), d_coarse = std::max(o.max_correspondence_m, d_fine);
+  const double d_fine = judge.inlier_distance_m(), d_coarse = std::max(o.max_correspondence_m, d_fine);
   ColourState colour;  // the brightness model carries over from level to level
   colour.weight = o.colour_weight;
   colour.gradient_floor = o.colour_gradient_floor;
@@ -41,18 +41,18 @@ PyramidRun run_pyramid(const std::vector<GicpLevel>& src, const std::vector<Gicp
     r.degenerate = r.degenerate || st.degenerate;
     r.converged = st.converged;  // the finest level decides
   }
-  r.fit = evaluate_fit(src.back().points, tgt.back().tree, r.T, d_fine);
+  r.judged = judge(r.T, search_rad);
   return r;
 }
 
-bool passes(const PyramidRun& r, const RegistrationOptions& o) {
-  return r.converged && !r.degenerate && r.fit.inlier_ratio >= o.min_inlier_ratio && r.fit.rmse_m <= o.max_rmse_m;
-}
+bool passes(const PyramidRun& r) { return r.converged && !r.degenerate && r.judged.failure.empty(); }
 
 }  // namespace
 
 RegistrationResult register_fast(const PointCloud& source, const std::vector<GicpLevel>& target,
-                                 const Eigen::Isometry3d& init, const RegistrationOptions& o) {
+                                 const Eigen::Isometry3d& init, const RegistrationOptions& o, const Judge& judge,
+                                 double& search_rad) {
+  search_rad = 0.0;
   const std::vector<GicpLevel> src = make_pyramid(source, o, /*knn_fine=*/false, /*build_trees=*/false);
   RegistrationResult res;
   if (src.back().points.size() < 6 || target.back().points.size() < 6) {
@@ -60,32 +60,36 @@ RegistrationResult register_fast(const PointCloud& source, const std::vector<Gic
                   std::to_string(target.back().points.size()) + " target)";
     return res;
   }
-  PyramidRun best = run_pyramid(src, target, init, o);
+  PyramidRun best = run_pyramid(src, target, init, o, judge, 0.0);
   int total_iterations = best.iterations;
-  if (!passes(best, o) && o.fast_search_deg > 0) {
+  if (!passes(best) && o.fast_search_deg > 0) {
+    const std::string plain = best.judged.failure.empty() ? "did not converge" : best.judged.failure;
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (const auto& p : src.front().points) c += p.cast<double>();
     c = init * (c / static_cast<double>(src.front().points.size()));
     const double a = o.fast_search_deg * M_PI / 180.0;
     int starts = 0;
+    bool rotated_won = false;
     for (int axis = 0; axis < 3; ++axis)
       for (const double s : {-1.0, 1.0}) {
         const Eigen::Isometry3d Rc = Eigen::Translation3d(c) * Eigen::AngleAxisd(s * a, Eigen::Vector3d::Unit(axis)) *
                                      Eigen::Translation3d(-c);
-        const PyramidRun r = run_pyramid(src, target, Rc * init, o);
+        const PyramidRun r = run_pyramid(src, target, Rc * init, o, judge, a);
         total_iterations += r.iterations;
         ++starts;
-        const bool better = (passes(r, o) && !passes(best, o)) ||
-                            (passes(r, o) == passes(best, o) && r.fit.inlier_ratio > best.fit.inlier_ratio);
-        if (better) best = r;
+        const bool better = (passes(r) && !passes(best)) ||
+                            (passes(r) == passes(best) && r.judged.inlier_ratio > best.judged.inlier_ratio);
+        if (better) {
+          best = r;
+          rotated_won = true;
+        }
       }
-    res.note = "plain start failed its checks; best of " + std::to_string(starts) + " rotated starts";
+    if (rotated_won) search_rad = a;
+    res.note = "plain start failed (" + plain + "); best of it and " + std::to_string(starts) + " rotated starts";
   }
   res.T_target_source = best.T;
   res.iterations = total_iterations;
   res.converged = best.converged && !best.degenerate;
-  res.inlier_ratio = best.fit.inlier_ratio;
-  res.rmse_m = best.fit.rmse_m;
   if (best.degenerate) res.failure = "degenerate GICP system (too few pairs or singular)";
   else if (!best.converged) res.failure = "GICP did not converge in " + std::to_string(o.max_iterations) + " iterations";
   return res;

@@ -177,28 +177,4 @@ AlignStats gicp_align(const GicpLevel& source, const GicpLevel& target, double m
   return st;
 }
 
-Fit evaluate_fit(const std::vector<Eigen::Vector3f>& source, const KdTree& target, const Eigen::Isometry3d& T,
-                 double inlier_m) {
-  Fit f;
-  if (source.empty()) return f;
-  const Eigen::Matrix3f R = T.linear().cast<float>();
-  const Eigen::Vector3f t = T.translation().cast<float>();
-  std::size_t n = 0;
-  double sum = 0;
-  for (const auto& p : source) {
-    float d2 = 0;
-    if (target.nearest(R * p + t, static_cast<float>(inlier_m), &d2) < 0) continue;
-    ++n;
-    sum += d2;
-  }
-  f.inlier_ratio = static_cast<double>(n) / static_cast<double>(source.size());
-  f.rmse_m = n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
-  return f;
-}
-
-double inlier_distance(const RegistrationOptions& o) {
-  if (o.inlier_distance_m > 0) return o.inlier_distance_m;
-  return std::min(o.max_correspondence_m, std::max(0.005, 2.0 * o.voxel_m));
-}
-
 }  // namespace aimbot::stack::detail

@@ -2,6 +2,9 @@
 // pcl::GeneralizedIterativeClosestPoint (Segal et al. 2009) with a maximum
 // correspondence distance that starts small (~5 mm) and grows until GICP
 // converges, up to max_correspondence_m. The only file that includes PCL.
+// "Converges" for an attempt also means its result passes the judgement
+// (judge.cpp): the robot's rule took the first attempt PCL stopped on, which
+// on RGB-D pairs is the 5 mm one that has not moved.
 //
 // "Converges": PCL sets hasConverged() also when it merely ran out of
 // iterations (gicp.hpp: `nr_iterations_ >= max_iterations_ || delta < 1`), so
@@ -11,7 +14,6 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/gicp.h>
 
-#include "aimbot/stack/kdtree.hpp"
 #include "registration_internal.hpp"
 
 namespace aimbot::stack::detail {
@@ -41,7 +43,7 @@ Cloud::Ptr to_pcl(const PointCloud& c, double voxel_m) {
 }  // namespace
 
 RegistrationResult register_pcl_gicp(const PointCloud& source, const PointCloud& target, const Eigen::Isometry3d& init,
-                                     const RegistrationOptions& o) {
+                                     const RegistrationOptions& o, const Judge& judge) {
   RegistrationResult res;
   const Cloud::Ptr src = to_pcl(source, o.voxel_m), tgt = to_pcl(target, o.voxel_m);
   // GICP needs k = 20 neighbours for its covariances.
@@ -54,17 +56,10 @@ RegistrationResult register_pcl_gicp(const PointCloud& source, const PointCloud&
   gicp.setInputSource(src);
   gicp.setInputTarget(tgt);
   gicp.setMaximumIterations(o.gicp_max_iterations);
-  // The same checks as the other methods, on the voxelised clouds. An attempt
-  // whose result fails the inlier check also counts as not converged, so the
-  // distance keeps growing: kinder to the baseline than hasConverged() alone.
-  std::vector<Eigen::Vector3f> sp, tp;
-  for (const auto& p : *src) sp.emplace_back(p.x, p.y, p.z);
-  for (const auto& p : *tgt) tp.emplace_back(p.x, p.y, p.z);
-  const KdTree tree(tp);
   Cloud aligned;
   double d = std::min(o.gicp_start_correspondence_m, o.max_correspondence_m);
   int attempts = 0;
-  Fit fit;
+  std::string last_failure;
   for (;;) {
     ++attempts;
     gicp.setMaxCorrespondenceDistance(d);
@@ -73,15 +68,15 @@ RegistrationResult register_pcl_gicp(const PointCloud& source, const PointCloud&
     res.T_target_source.matrix() = gicp.getFinalTransformation().cast<double>();
     // The rotation block of a float matrix drifts from orthonormal: re-project.
     res.T_target_source.linear() = Eigen::Quaterniond(res.T_target_source.linear()).normalized().toRotationMatrix();
-    fit = evaluate_fit(sp, tree, res.T_target_source, inlier_distance(o));
-    res.converged = gicp.hasConverged() && gicp.iterations() < o.gicp_max_iterations && fit.inlier_ratio >= o.min_inlier_ratio;
+    const bool stopped = gicp.hasConverged() && gicp.iterations() < o.gicp_max_iterations;
+    last_failure = stopped ? judge(res.T_target_source).failure : "PCL ran out of iterations";
+    res.converged = last_failure.empty();
     if (res.converged || d >= o.max_correspondence_m) break;
     d = std::min(d * o.gicp_growth_factor, o.max_correspondence_m);
   }
   res.note = "final max correspondence distance " + std::to_string(d) + " m after " + std::to_string(attempts) + " attempt(s)";
-  if (!res.converged) res.failure = "PCL GICP did not converge up to " + std::to_string(o.max_correspondence_m) + " m";
-  res.inlier_ratio = fit.inlier_ratio;
-  res.rmse_m = fit.rmse_m;
+  if (!res.converged)
+    res.failure = "PCL GICP found no result that passes up to " + std::to_string(o.max_correspondence_m) + " m (last: " + last_failure + ")";
   return res;
 }
 

@@ -1,11 +1,12 @@
 // register_clouds: input validation, method dispatch, timing, and the
-// acceptance checks every method goes through (a failing result falls back to
-// the initial guess and says why; see registration.hpp).
+// judgement every method's result goes through (judge.cpp; a failing result
+// falls back to the initial guess and says why; see registration.hpp).
 #include "aimbot/stack/registration.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "aimbot/hal/error.hpp"
 #include "registration_internal.hpp"
@@ -34,6 +35,9 @@ PreparedTarget::PreparedTarget(const PointCloud& target, const RegistrationOptio
   impl->options = options;
   // Only Fast uses the pyramid; the other methods start from the raw cloud.
   if (!target.empty() && options.method == RegistrationMethod::Fast) impl->levels = detail::make_pyramid(target, options, /*knn_fine=*/true, /*build_trees=*/true);
+  // The judgement's view of the target: Fast's finest level when there is one.
+  if (!impl->levels.empty()) impl->judge = detail::judge_cloud(impl->levels.back());
+  else if (!target.empty()) impl->judge = detail::judge_cloud(target, options, /*target=*/true);
   impl_ = std::move(impl);
 }
 
@@ -41,19 +45,16 @@ const PointCloud& PreparedTarget::cloud() const { return impl_->cloud; }
 
 namespace {
 
-std::string fmt(const char* f, double a, double b) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, f, a, b);
-  return buf;
-}
-
 bool valid_options(const RegistrationOptions& o, std::string& why) {
   if (!(o.voxel_m >= 0) || !(o.max_correspondence_m > 0) || o.max_iterations < 1 || o.fast_levels < 0 ||
       o.sampling_step < 1 || !(o.gicp_growth_factor > 1) || !(o.gicp_start_correspondence_m > 0) ||
       !(o.colour_weight >= 0 && o.colour_weight < 1) || !(o.colour_gradient_floor > 0) ||
-      !(o.knn_fine_max_points_per_cell >= 0)) {
+      !(o.knn_fine_max_points_per_cell >= 0) || !(o.roughness_ratio > 0) || !(o.min_plane_rmse_ratio >= 0) ||
+      !(o.max_plane_rmse_ratio >= o.min_plane_rmse_ratio) || !(o.min_direction_share >= 0) ||
+      !(o.degenerate_information > 0) || !(o.max_motion_ratio > 0)) {
     why = "invalid options (need voxel_m >= 0, max_correspondence_m > 0, max_iterations >= 1, fast_levels >= 0, "
-          "sampling_step >= 1, gicp_growth_factor > 1, gicp_start_correspondence_m > 0, 0 <= colour_weight < 1, colour_gradient_floor > 0, knn_fine_max_points_per_cell >= 0)";
+          "sampling_step >= 1, gicp_growth_factor > 1, gicp_start_correspondence_m > 0, 0 <= colour_weight < 1, colour_gradient_floor > 0, "
+          "knn_fine_max_points_per_cell >= 0, roughness_ratio > 0, 0 <= min_plane_rmse_ratio <= max_plane_rmse_ratio, min_direction_share >= 0, degenerate_information > 0, max_motion_ratio > 0)";
     return false;
   }
   return true;
@@ -69,18 +70,57 @@ Eigen::Isometry3d orthonormalized(const Eigen::Isometry3d& T) {
   return out;
 }
 
-RegistrationResult finish(RegistrationResult r, const Eigen::Isometry3d& init, const RegistrationOptions& o,
+// The method's own failure first (it knows why it stopped), then the
+// judgement, then a method that ran out of iterations.
+RegistrationResult finish(RegistrationResult r, const Eigen::Isometry3d& init, const detail::Judge& judge, double search_rad,
                           std::chrono::steady_clock::time_point t0) {
   if (r.T_target_source.matrix().allFinite()) r.T_target_source = orthonormalized(r.T_target_source);
-  if (r.failure.empty() && !r.T_target_source.matrix().allFinite()) r.failure = "non-finite transform";
-  if (r.failure.empty() && r.inlier_ratio < o.min_inlier_ratio)
-    r.failure = fmt("inlier ratio %.3f below %.3f", r.inlier_ratio, o.min_inlier_ratio);
-  if (r.failure.empty() && r.rmse_m > o.max_rmse_m) r.failure = fmt("rmse %.4f m above %.4f m", r.rmse_m, o.max_rmse_m);
+  const detail::Judgement j = judge(r.T_target_source, search_rad);
+  r.inlier_ratio = j.inlier_ratio;
+  r.rmse_m = j.rmse_m;
+  r.plane_rmse_m = j.plane_rmse_m;
+  r.direction_share = j.direction_share;
+  r.degenerate_directions = j.degenerate_directions;
+  r.motion_m = j.motion_m;
+  r.allowed_motion_m = j.allowed_motion_m;
+  if (r.failure.empty()) r.failure = j.failure;
   if (r.failure.empty() && !r.converged) r.failure = "did not converge";
   r.converged = r.failure.empty();
   if (!r.converged) r.T_target_source = init;  // the caller's pose estimate
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+// The restart of RegistrationOptions::verify_restart: the result moved
+// one inlier distance (RMS over the source) along the inliers' weakest
+// direction, about their centroid, then the method again without its extra
+// starts. Returns the failure, empty when the method came back.
+std::string restart_disagrees(const RegistrationResult& first, const detail::Judgement& j, const detail::Judge& judge,
+                              const detail::JudgeCloud& source, const RegistrationOptions& options,
+                              const std::function<RegistrationResult(const Eigen::Isometry3d&, const RegistrationOptions&)>& run) {
+  const double push_m = judge.inlier_distance_m(), tolerance_m = 0.5 * judge.inlier_distance_m();
+  Eigen::Matrix<double, 6, 1> u = Eigen::Matrix<double, 6, 1>::Unit(3);  // x when the inliers gave no direction
+  if (j.weakest_direction.norm() > 0) u = j.weakest_direction.normalized();
+  u *= push_m;
+  const Eigen::Vector3d w = u.head<3>() / j.radius_m;
+  Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
+  if (w.norm() > 0) P.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+  P = Eigen::Translation3d(j.centroid + u.tail<3>()) * P * Eigen::Translation3d(-j.centroid);
+  RegistrationOptions again = options;
+  again.fast_search_deg = 0.0;
+  const RegistrationResult second = run(P * first.T_target_source, again);
+  if (!second.T_target_source.matrix().allFinite()) return "consistency: the restart gave a non-finite transform";
+  double sq = 0;
+  for (const auto& p : source.points)
+    sq += (second.T_target_source * p.cast<double>() - first.T_target_source * p.cast<double>()).squaredNorm();
+  const double apart_m = std::sqrt(sq / static_cast<double>(std::max<std::size_t>(1, source.points.size())));
+  if (apart_m <= tolerance_m) return "";
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "consistency: restarted %.4f m off along its least constrained direction, the method ended %.4f m (RMS) from "
+                "its first result, beyond %.4f m (a flat or ambiguous direction, e.g. a corridor along its axis)",
+                push_m, apart_m, tolerance_m);
+  return buf;
 }
 
 RegistrationResult reject(const std::string& why, const Eigen::Isometry3d& init, std::chrono::steady_clock::time_point t0) {
@@ -108,16 +148,32 @@ RegistrationResult register_clouds(const PointCloud& source, const PreparedTarge
   if (!init.matrix().allFinite()) return reject("non-finite initial guess", Eigen::Isometry3d::Identity(), t0);
   if (source.empty()) return reject("empty source cloud", init, t0);
   if (prep.cloud.empty()) return reject("empty target cloud", init, t0);
-  RegistrationResult r;
-  switch (options.method) {
-    case RegistrationMethod::Fast:
-      AIMBOT_CHECK(!prep.levels.empty(), "PreparedTarget was prepared for another method than fast");
-      r = detail::register_fast(source, prep.levels, init, options);
-      break;
-    case RegistrationMethod::ColorIcp: r = detail::register_color_icp(source, prep.cloud, init, options); break;
-    case RegistrationMethod::PclGicp: r = detail::register_pcl_gicp(source, prep.cloud, init, options); break;
+  if (options.method == RegistrationMethod::Fast)
+    AIMBOT_CHECK(!prep.levels.empty(), "PreparedTarget was prepared for another method than fast");
+  const detail::JudgeCloud source_judged = detail::judge_cloud(source, options, /*target=*/false);
+  const detail::Judge judge(source_judged, prep.judge, init, options);
+  double search_rad = 0.0;
+  const auto run = [&](const Eigen::Isometry3d& start, const RegistrationOptions& o) {
+    switch (o.method) {
+      case RegistrationMethod::Fast: return detail::register_fast(source, prep.levels, start, o, judge, search_rad);
+      case RegistrationMethod::ColorIcp: return detail::register_color_icp(source, prep.cloud, start, o);
+      case RegistrationMethod::PclGicp: break;
+    }
+    return detail::register_pcl_gicp(source, prep.cloud, start, o, judge);
+  };
+  RegistrationResult r = run(init, options);
+  const double first_search_rad = search_rad;
+  r = finish(r, init, judge, first_search_rad, t0);
+  if (r.converged && options.verify_restart) {
+    const detail::Judgement j = judge(r.T_target_source, first_search_rad);
+    r.failure = restart_disagrees(r, j, judge, source_judged, options, run);
+    if (!r.failure.empty()) {
+      r.converged = false;
+      r.T_target_source = init;
+    }
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  return finish(r, init, options, t0);
+  return r;
 }
 
 RegistrationResult register_clouds(const PointCloud& source, const PointCloud& target,

@@ -1,8 +1,9 @@
 // Internals of the registration methods (not part of the public API): the
-// GICP pyramid levels, the fit evaluation used by every method's checks and
+// GICP pyramid levels, the judgement every method's result goes through and
 // the per-method entry points called by register_clouds.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -62,27 +63,68 @@ struct ColourState {
 AlignStats gicp_align(const GicpLevel& source, const GicpLevel& target, double max_correspondence_m, int max_iterations,
                       ColourState& colour, Eigen::Isometry3d& T);
 
-struct Fit {
-  double inlier_ratio = 0;
-  double rmse_m = 0;
-};
-// Share of `source` points (mapped by T) whose nearest target point lies
-// within inlier_m, and the RMS distance of those pairs.
-Fit evaluate_fit(const std::vector<Eigen::Vector3f>& source, const KdTree& target, const Eigen::Isometry3d& T,
-                 double inlier_m);
+// The inlier distance of the checks (see RegistrationOptions::inlier_distance_m);
+// spacing_m: the target's median point spacing, used when voxel_m = 0.
+double inlier_distance(const RegistrationOptions& options, double spacing_m = 0.0);
 
-// The inlier distance the checks use (see RegistrationOptions::inlier_distance_m).
-double inlier_distance(const RegistrationOptions& options);
+// One cloud as the judgement sees it (judge.cpp): at the registration's
+// scale (voxel_m; the raw points when 0), unit normals (zero where the
+// neighbourhood has no shape); on a target its kd-tree, median spacing,
+// roughness (RMS distance of neighbours from a point's tangent plane) and,
+// for coloured Fast, intensity gradients; on a source its intensities.
+struct JudgeCloud {
+  double spacing_m = 0, roughness_m = 0;
+  std::vector<Eigen::Vector3f> points, normals;
+  std::vector<float> intensity;
+  std::vector<Eigen::Vector3f> gradient;
+  KdTree tree;
+};
+JudgeCloud judge_cloud(const PointCloud& cloud, const RegistrationOptions& options, bool target);
+// From Fast's finest target level (no second pass over the raw cloud).
+JudgeCloud judge_cloud(const GicpLevel& finest_target_level);
+
+struct Judgement {
+  double inlier_ratio = 0, rmse_m = 0, plane_rmse_m = 0, direction_share = 0, motion_m = 0, allowed_motion_m = 0;
+  int degenerate_directions = 0;
+  std::string failure;  // empty: the result passes
+  // The inliers' least constrained pose direction, [rotation * radius_m;
+  // translation] (unit), about `centroid` (target frame): where a restart
+  // probes the result (registration.cpp).
+  Eigen::Matrix<double, 6, 1> weakest_direction = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double radius_m = 1.0;
+};
+
+// The judgement of registration.hpp for results of one registration call.
+class Judge {
+ public:
+  Judge(const JudgeCloud& source, const JudgeCloud& target, const Eigen::Isometry3d& init, const RegistrationOptions& options);
+  // search_rad: rotations the method tried beyond its local basin (Fast's
+  // rotated starts), added to the allowed motion as an arc of the source.
+  Judgement operator()(const Eigen::Isometry3d& T, double search_rad = 0.0) const;
+  double inlier_distance_m() const { return inlier_m_; }
+
+ private:
+  const JudgeCloud& source_;
+  const JudgeCloud& target_;
+  Eigen::Isometry3d init_;
+  const RegistrationOptions& o_;
+  double inlier_m_ = 0, source_radius_m_ = 0;
+  bool colour_ = false;
+};
 
 // Method entry points: inputs already validated non-empty. They fill T,
 // iterations, converged (method-level), inlier_ratio, rmse_m, failure, note;
-// register_clouds applies the acceptance checks and the fallback.
+// register_clouds applies the judgement and the fallback. `judge` is the
+// call's judgement, for the methods' own choices (Fast's extra starts, PCL
+// GICP's growing distance); search_rad receives Fast's search rotation.
 RegistrationResult register_fast(const PointCloud& source, const std::vector<GicpLevel>& target,
-                                 const Eigen::Isometry3d& init, const RegistrationOptions& options);
+                                 const Eigen::Isometry3d& init, const RegistrationOptions& options, const Judge& judge,
+                                 double& search_rad);
 RegistrationResult register_color_icp(const PointCloud& source, const PointCloud& target, const Eigen::Isometry3d& init,
                                       const RegistrationOptions& options);
 RegistrationResult register_pcl_gicp(const PointCloud& source, const PointCloud& target, const Eigen::Isometry3d& init,
-                                     const RegistrationOptions& options);
+                                     const RegistrationOptions& options, const Judge& judge);
 
 }  // namespace detail
 
@@ -90,6 +132,7 @@ struct PreparedTarget::Impl {
   PointCloud cloud;
   RegistrationOptions options;  // voxel_m, fast_levels, covariance_neighbours used
   std::vector<detail::GicpLevel> levels;
+  detail::JudgeCloud judge;     // every method's results are judged on it
 };
 
 }  // namespace aimbot::stack

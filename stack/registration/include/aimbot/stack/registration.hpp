@@ -3,16 +3,45 @@
 //    nearest neighbours, pair rejection by hue/saturation through a 2^24 RGB
 //    lookup table, SVD closed form of Arun et al. 1987);
 //  - PclGicp: voxel grid + PCL's GICP with the reconstruction robot's adaptive
-//    maximum correspondence distance (start ~5 mm, grow until convergence);
+//    maximum correspondence distance (start ~5 mm, grow until the result
+//    passes the judgement below);
 //  - Fast (default): our own registration (see registration.cpp for the
 //    method and the papers it follows).
 //
 // Frames: the result T_target_source maps source points into the target
 // frame (p_target = T * p_source). The initial guess has the same meaning.
 // Failure: never throws on data. Empty/degenerate inputs or a result that
-// fails its checks come back with converged = false and a reason in
+// fails the judgement come back with converged = false and a reason in
 // `failure`; T_target_source is then the initial guess (the caller falls
 // back to its pose estimate and reports it).
+//
+// The judgement (judge.cpp), the same for every method, uses only the two
+// clouds at the registration's scale (voxel_m; the median point spacing when
+// voxel_m = 0), never ground truth. A result is converged only when
+//  - overlap: at least min_inlier_ratio of the source's points have a target
+//    point within the inlier distance, and their RMS distance is at most
+//    max_rmse_m;
+//  - fit: the point-to-plane RMS of those pairs is at most
+//    roughness_ratio times the target's own roughness (the RMS distance of
+//    its neighbouring points from each other's tangent planes at the same
+//    scale), clamped to [min_plane_rmse_ratio, max_plane_rmse_ratio] *
+//    voxel: surfaces that lie on each other as well as the data allows. A
+//    pose off by a degree or two on a small object slides them apart; noisy
+//    depth raises the bar only up to the upper clamp;
+//  - balance (min_direction_share > 0): in every pose direction the inliers
+//    and the source within reach of the target constrain, the inliers carry
+//    at least min_direction_share of the information their count would give
+//    (a floor matched while the walls and furniture that fix the rest are
+//    out of reach: a start too far off);
+//  - constraint: unless accept_degenerate, no pose direction is unconstrained
+//    by the inliers (a plane, a corridor, a sphere; colour counts for Fast
+//    with colour);
+//  - motion: the source moved from the initial guess by at most what the
+//    method can recover (max_motion_ratio * max_correspondence_m, plus the
+//    Fast search's rotations) and at most the source's extent (4 times its
+//    RMS radius: a 15 cm bunny moved by more than its diagonal);
+//  - consistency (verify_restart): the method, restarted near its result,
+//    comes back to it.
 #pragma once
 
 #include <memory>
@@ -35,13 +64,41 @@ struct RegistrationOptions {
   double voxel_m = 0.02;               // downsampling (0 = none)
   double max_correspondence_m = 0.10;  // upper bound on pair distance
   int max_iterations = 50;
-  // Acceptance checks (a result failing one is not converged):
+  // The judgement (see above; a result failing one check is not converged):
   double min_inlier_ratio = 0.3;       // share of source points with a partner
   double max_rmse_m = 0.05;            // RMS distance of the inlier pairs
+  double roughness_ratio = 2.5;        // inlier point-to-plane RMS / target roughness
+  double min_plane_rmse_ratio = 0.1;   // ... bounds of that limit, in voxels
+  double max_plane_rmse_ratio = 0.5;
+  // Balance: weakest direction's inlier information / inlier share. 0 (the
+  // library default) turns it off: next to an occluder, surfaces one view
+  // reveals lie within reach of the other's and make a right frame-to-frame
+  // match look unbalanced; the reconstruction guards such results itself
+  // (correction limits, its prior, the multi-view check). The command, with
+  // nothing after it, uses 0.15.
+  double min_direction_share = 0.0;
+  // A direction whose information per inlier (rotations scaled by the
+  // source's RMS radius, so a unit normal gives 1) is below this is
+  // unconstrained.
+  double degenerate_information = 1e-3;
+  // true: a degenerate result still converges (reported in
+  // degenerate_directions): for callers that combine it with a prior (the
+  // reconstruction). false: it fails (the command, which has no prior).
+  bool accept_degenerate = true;
+  double max_motion_ratio = 2.0;       // RMS motion from the start / max_correspondence_m
+  // Consistency: restart the method from the result pushed one inlier
+  // distance along its least constrained direction and require it to come
+  // back within half an inlier distance (RMS over the source). Catches what
+  // no local measure sees: a flat direction with good local fit (a corridor
+  // seen along its axis), a texture that pins a slide only to its period.
+  // Costs one more run of the method; off by default (the reconstruction's
+  // many calls), on in the command.
+  bool verify_restart = false;
 
   // --- added: knobs of the individual methods ---
   // Distance under which a pair counts as an inlier in the checks above
-  // (0 = automatic: 2 * voxel_m, at least 5 mm, at most max_correspondence_m).
+  // (0 = automatic: 2 * voxel_m, at most max_correspondence_m; with
+  // voxel_m = 0, 2 * the target's median point spacing, at least 5 mm).
   double inlier_distance_m = 0.0;
   // Fast (multi-scale GICP): scales voxel_m * 2^(levels-1) .. voxel_m; the
   // coarsest level searches pairs up to max_correspondence_m, the finest up to
@@ -115,6 +172,13 @@ struct RegistrationResult {
   double seconds = 0.0;       // wall time of this call
   std::string failure;        // empty when converged
   std::string note;           // added: remarks that are not failures (e.g. "no colour: geometry only")
+  // The judgement's measures of the returned pose (before a fallback: of the
+  // method's own result), see the top of this file:
+  double plane_rmse_m = 0.0;        // point-to-plane RMS of the inlier pairs
+  double direction_share = 0.0;     // weakest constrained direction's share (1 = balanced)
+  int degenerate_directions = 0;    // 0..6 pose directions the inliers leave unconstrained
+  double motion_m = 0.0;            // RMS displacement of the source points from the initial guess
+  double allowed_motion_m = 0.0;    // the bound on motion_m
 };
 
 RegistrationResult register_clouds(const PointCloud& source, const PointCloud& target,
@@ -141,5 +205,22 @@ class PreparedTarget {
 RegistrationResult register_clouds(const PointCloud& source, const PreparedTarget& target,
                                    const Eigen::Isometry3d& T_target_source_init,
                                    const RegistrationOptions& options = {});
+
+// Scales for a pair of clouds when the caller has none (the command without
+// --voxel / --max-distance), from the data only, in metres. spacing_m: the
+// median nearest-neighbour distance of the sparser cloud (over a sample of
+// its points); extent_m: the diagonal of the 2nd..98th percentile box of the
+// larger one. voxel_m: the scale at which the cloud with more points keeps
+// about `point_budget` occupied voxels, never finer than twice the spacing
+// (a cell holds a few points) nor coarser than extent / 20;
+// max_correspondence_m: extent / 2 (a start half the scene off is still in
+// reach; the judgement, not a short search, keeps wrong results out), at
+// least 2.5 voxels. Zeros for an empty cloud.
+struct RegistrationScales {
+  double spacing_m = 0.0, extent_m = 0.0;
+  double voxel_m = 0.0, max_correspondence_m = 0.0;
+};
+RegistrationScales choose_registration_scales(const PointCloud& source, const PointCloud& target,
+                                              std::size_t point_budget = 25000);
 
 }  // namespace aimbot::stack
