@@ -6,6 +6,7 @@ add_library(aimbot_io
   src/tum.cpp
   src/carmen_log.cpp
   src/rosbag_log.cpp
+  src/rosbag_framing.cpp
   src/cloud_io.cpp
   src/cloud_io_pcd.cpp
   src/cloud_io_ply.cpp

@@ -140,3 +140,4 @@ target_link_libraries(test_exploration PRIVATE aimbot_stack_exploration)
 # The robot program (issue 11) on the sim backend and on the replay backend.
 aimbot_test(test_robot_program test_robot_program.cpp test_checkpoint.cpp)
 target_link_libraries(test_robot_program PRIVATE aimbot_stack_robot aimbot_hal_replay aimbot_sim aimbot_eval aimbot_tools)
+add_subdirectory(fuzz)  # fuzz targets for every parser, test_fuzz, libFuzzer (issue 14 part 4)

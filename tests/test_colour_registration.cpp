@@ -1,13 +1,15 @@
-// Coloured GICP (Park, Zhou & Koltun 2017) in the Fast method: the
-// tangent-plane intensity gradient, a textured plane slid along itself
-// (geometry cannot see the slide, colour can), known poses from perturbed
-// starts, and the graceful fall back to geometry without usable colour.
+// Colour in registration. Coloured GICP (Park, Zhou & Koltun 2017) in the
+// Fast method: the tangent-plane intensity gradient, a textured plane slid
+// along itself (geometry cannot see the slide, colour can), known poses from
+// perturbed starts, and the graceful fall back to geometry without usable
+// colour. The colour-ICP paper's hue/saturation gate and its lookup table.
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "aimbot/stack/color_gate.hpp"
 #include "aimbot/stack/colour_gradient.hpp"
 #include "aimbot/stack/kdtree.hpp"
 #include "aimbot/stack/registration.hpp"
@@ -22,31 +24,9 @@ namespace st = aimbot::stack;
 using aimbot::test::pose;
 using aimbot::test::rot_err_deg;
 using aimbot::test::trans_err_m;
-
-// A poster-like texture fixed to the world: a few incommensurate waves, so
-// no shift of a few centimetres looks like another.
-std::uint8_t texture(const Eigen::Vector3f& p) {
-  const double v = 0.5 + 0.16 * std::sin(2 * M_PI * p.x() / 0.31 + 0.4) * std::cos(2 * M_PI * p.y() / 0.23) +
-                   0.12 * std::sin(2 * M_PI * (p.x() + 0.7 * p.y()) / 0.17) + 0.1 * std::cos(2 * M_PI * (p.y() - 0.4 * p.x()) / 0.13 + 1.0) +
-                   0.08 * std::sin(2 * M_PI * p.z() / 0.19);
-  return static_cast<std::uint8_t>(std::clamp(255.0 * v, 0.0, 255.0));
-}
-
-void add_point(PointCloud& c, const Eigen::Vector3f& p, std::mt19937& rng) {
-  std::normal_distribution<float> noise(0.0f, 0.001f);
-  c.points.push_back(p + Eigen::Vector3f(noise(rng), noise(rng), noise(rng)));
-  const std::uint8_t t = texture(p);
-  c.colors.emplace_back(t, static_cast<std::uint8_t>(t * 0.9), static_cast<std::uint8_t>(t * 0.8));
-}
-
-// The plane z = 0 over [x0, x1] x [y0, y1], textured, 5 mm spacing.
-PointCloud textured_plane(float x0, float x1, float y0, float y1, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  PointCloud c;
-  for (float x = x0; x < x1; x += 0.005f)
-    for (float y = y0; y < y1; y += 0.005f) add_point(c, {x, y, 0.0f}, rng);
-  return c;
-}
+using aimbot::test::add_point;
+using aimbot::test::corner_scene;
+using aimbot::test::textured_plane;
 
 // Floor and two walls (2 x 2 m), textured: all six degrees of freedom seen.
 PointCloud textured_corner(std::uint32_t seed) {
@@ -146,6 +126,58 @@ TEST(ColourRegistration, WithoutUsableColourItIsGeometricGicp) {
   st::RegistrationOptions bad = coloured;
   bad.colour_weight = 1.0;
   EXPECT_FALSE(st::register_clouds(source, target, Eigen::Isometry3d::Identity(), bad).converged);
+}
+
+TEST(ColorGate, RejectsHueOrSaturationMismatchIgnoresIntensity) {
+  const st::ColorGate gate;  // 20 deg, 0.2, greys below 0.15
+  auto hs = [](int r, int g, int b) { return st::hue_saturation(static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b)); };
+  EXPECT_TRUE(gate.compatible(hs(200, 20, 20), hs(100, 10, 10)));   // same red, half the intensity
+  EXPECT_FALSE(gate.compatible(hs(200, 20, 20), hs(20, 200, 20)));  // red vs green
+  EXPECT_FALSE(gate.compatible(hs(200, 20, 20), hs(200, 150, 150)));  // red vs pink: saturation 0.9 vs 0.25
+  EXPECT_TRUE(gate.compatible(hs(250, 5, 20), hs(250, 20, 5)));     // hue wraps at 0/360 deg
+  EXPECT_TRUE(gate.compatible(hs(128, 128, 128), hs(30, 31, 30)));   // greys: hue not compared
+}
+
+TEST(ColorGate, TableMatchesAnIndependentHsvComputation) {
+  // Float HSV by the textbook formula (not the table's integer code path).
+  int worst_hue = 0, worst_sat = 0;
+  for (std::uint32_t rgb = 0; rgb < (1u << 24); rgb += 7) {
+    const int r = static_cast<int>(rgb >> 16), g = static_cast<int>((rgb >> 8) & 255), b = static_cast<int>(rgb & 255);
+    const double mx = std::max({r, g, b}), mn = std::min({r, g, b}), c = mx - mn;
+    double h = 0;
+    if (c > 0) {
+      if (mx == r) h = 60.0 * std::fmod((g - b) / c + 6.0, 6.0);
+      else if (mx == g) h = 60.0 * ((b - r) / c + 2.0);
+      else h = 60.0 * ((r - g) / c + 4.0);
+    }
+    const double s = mx > 0 ? c / mx : 0.0;
+    const st::HueSat t = st::hue_saturation(static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b));
+    EXPECT_EQ(t, st::hue_saturation_direct(static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b)));
+    int dh = std::abs(t.hue - static_cast<int>(std::lround(h * 256.0 / 360.0)) % 256);
+    if (c > 0) worst_hue = std::max(worst_hue, std::min(dh, 256 - dh));
+    worst_sat = std::max(worst_sat, std::abs(t.saturation - static_cast<int>(std::lround(s * 255.0))));
+  }
+  EXPECT_LE(worst_hue, 1);
+  EXPECT_LE(worst_sat, 1);
+}
+
+TEST(ColorIcp, MismatchedColoursAreRejectedNotMatched) {
+  // Same geometry, every target point green, every source point red: with
+  // colour every pair is rejected and the method reports it; without colour
+  // it registers. So the gate provably acts on the pairs.
+  PointCloud target = corner_scene(0.02, 6), source = aimbot::hal::transformed(target, pose(0, 0, 2, 0.01, 0, 0));
+  for (auto& c : target.colors) c = Rgb8(20, 200, 20);
+  for (auto& c : source.colors) c = Rgb8(200, 20, 20);
+  st::RegistrationOptions o;
+  o.method = st::RegistrationMethod::ColorIcp;
+  const auto r = st::register_clouds(source, target, Eigen::Isometry3d::Identity(), o);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.failure.find("rejected by colour"), std::string::npos) << r.failure;
+  EXPECT_TRUE(r.T_target_source.isApprox(Eigen::Isometry3d::Identity()));
+  o.use_color = false;
+  const auto g = st::register_clouds(source, target, Eigen::Isometry3d::Identity(), o);
+  EXPECT_TRUE(g.converged) << g.failure;
+  EXPECT_NE(g.note.find("geometry only"), std::string::npos);
 }
 
 }  // namespace

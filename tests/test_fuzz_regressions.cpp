@@ -171,14 +171,14 @@ namespace {
 
 // Issue 14 part 5: the output disk fills up during a run (a file-size limit
 // stands in for it). The run stops with the write error, exit non-zero;
-// it claims no result, and the scans written before the fault stay.
-TEST(FaultsSurvived, AFullDiskStopsTheRunWithTheErrorAndKeepsWhatWasWritten) {
+// it claims no result and leaves no partial file.
+TEST(FaultsSurvived, AFullDiskStopsTheRunWithTheErrorAndLeavesNoPartialFile) {
   const std::string dir = aimbot::test::temp_dir("disk");
   room_sdf(dir);
   write_file(dir + "/scan.yaml", "name: full_disk\nworld: room.sdf\nduration_s: 60\nstart: {x_m: 2, y_m: 2, yaw_deg: 0}\n"
                                  "sensors:\n  camera: {rate_hz: 0}\nstack:\n  scans: {save: every_frame}\nscripted_drive: {speed_mps: 0.3}\n"
                                  "scripted_stops:\n  settle_s: 0.3\n  stops:\n"
-                                 "    - {x_m: 3, y_m: 3, yaw_deg: 0, shots: [[0, 0], [45, 0], [90, 0]]}\n");
+                                 "    - {x_m: 8, y_m: 6, yaw_deg: 0, shots: [[0, 0], [45, 0], [90, 0]]}\n");
   // A scan is a few MB; a 2 MB limit lets the small files through and
   // stops the first scan mid-write.
   const std::string out = dir + "/run";

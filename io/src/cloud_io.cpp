@@ -41,19 +41,27 @@ Roles find_roles(const std::vector<Scalar>& fields, const std::string& file, con
 }
 
 void append_point(const Roles& roles, const std::vector<double>& v, std::uint32_t rgb_bits, CloudFile& out) {
-  const Eigen::Vector3d p(v[roles.x], v[roles.y], v[roles.z]);
+  // Checked as stored: a double beyond float's range (PLY `double`, PCD F 8,
+  // ASCII 1e39) is finite here but +-inf in the cloud.
+  const Eigen::Vector3f p = Eigen::Vector3d(v[roles.x], v[roles.y], v[roles.z]).cast<float>();
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   const bool has_n = roles.nx >= 0;
   if (has_n) n = Eigen::Vector3d(v[roles.nx], v[roles.ny], v[roles.nz]);
+  // Scaled by its largest component first: n.norm() overflows to inf for
+  // components near 1e308 (and normalized() then gives a zero vector), and
+  // underflows for denormal ones.
+  const double n_max = has_n ? n.cwiseAbs().maxCoeff() : 0.0;
+  const Eigen::Vector3d n_scaled = n_max > 0.0 ? Eigen::Vector3d(n / n_max) : n;
   // A normal that cannot be made unit length counts as non-finite: the
   // PointCloud contract has no "normal unknown" per point.
-  if (!p.allFinite() || (has_n && !(n.allFinite() && n.norm() > 1e-12))) {
+  if (!p.allFinite() || (has_n && !(n.allFinite() && n_max * n_scaled.norm() > 1e-12))) {
     ++out.dropped_non_finite;
     return;
   }
-  out.cloud.points.push_back(p.cast<float>());
-  if (has_n) out.cloud.normals.push_back(n.normalized().cast<float>());
-  auto chan = [](double c) { return static_cast<std::uint8_t>(std::clamp(std::lround(c), 0L, 255L)); };
+  out.cloud.points.push_back(p);
+  if (has_n) out.cloud.normals.push_back(n_scaled.normalized().cast<float>());
+  // Clamped before rounding: lround of 1e308 or NaN has no defined value.
+  auto chan = [](double c) { return static_cast<std::uint8_t>(c >= 0.0 ? (c <= 255.0 ? std::lround(c) : 255L) : 0L); };
   if (roles.r >= 0) {
     out.cloud.colors.emplace_back(chan(v[roles.r]), chan(v[roles.g]), chan(v[roles.b]));
   } else if (roles.rgb >= 0) {

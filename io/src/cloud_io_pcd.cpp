@@ -195,7 +195,13 @@ CloudFile read_pcd(const std::string& file, const std::string& bytes) {
     for (std::size_t f = 0; f < fields.size(); ++f) values[f] = to_double(w[f], file, where);
     if (roles.rgb >= 0) {
       if (rgb_float) { const float fv = static_cast<float>(values[roles.rgb]); std::memcpy(&bits, &fv, 4); }
-      else bits = static_cast<std::uint32_t>(values[roles.rgb]);
+      else {
+        // Converting a double outside [0, 2^32) to uint32 is undefined.
+        const double packed = values[roles.rgb];
+        if (!(packed >= 0.0 && packed <= 4294967295.0))
+          throw input_error(file, where, "rgb '" + w[roles.rgb] + "' is not a packed 32-bit colour");
+        bits = static_cast<std::uint32_t>(packed);
+      }
     }
     append_point(roles, values, bits, out);
     ++read;

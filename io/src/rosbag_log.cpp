@@ -8,13 +8,17 @@
 // (ros::serialization::StreamOverrunException). A hand-written decoder would
 // have neither check. Every exception from the library becomes InputError.
 //
-// One gap remains in rosbag_storage: it trusts the message offsets in a
-// bag's INDEX_DATA records and reads outside the decompressed chunk when one
-// is corrupt (SIGSEGV in Bag::readHeaderFromBuffer). Overwriting random bytes
-// of the Intel bag (300 trials) crashed it 23 times, every time in such a
-// record; corrupt chunk data is caught by the bz2 checksum and truncation by
-// rosbag itself. check_index_offsets closes that gap before rosbag opens the
-// file: it walks only the record framing, never decodes a message.
+// One gap remains in rosbag_storage: it trusts the bag's framing. A corrupt
+// message offset in an INDEX_DATA record makes it read outside the
+// decompressed chunk (SIGSEGV in Bag::readHeaderFromBuffer: overwriting random
+// bytes of the Intel bag, 300 trials, crashed it 23 times, every time in such
+// a record); the fuzzers (tests/fuzz) found more: a header field longer than
+// its header (heap overflow in ros::Header::parse), an index_pos inside a
+// record (a 4 GB allocation, then an assert), a garbled first line taken for
+// v2.0. Corrupt compressed data is caught by the bz2 checksum and truncation
+// by rosbag itself. check_framing closes the gap before rosbag opens the
+// file: it walks only the record framing, never decodes a message. Inside a
+// message, a corrupt array length is refused by RebindAllocator below.
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <rosbag/constants.h>
@@ -29,18 +33,36 @@
 #include <limits>
 #include <memory>
 #include <set>
+#include <stdexcept>
 #include <string_view>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/hal/input_file.hpp"
 #include "aimbot/io/laser_log.hpp"
+#include "rosbag_framing.hpp"
 
 namespace aimbot::io {
 namespace {
 
+// The most elements an array or string of the message being decoded can
+// have: one per byte of its serialized form (+1, a string's NUL). The
+// generated deserializers resize to a length read from the message before
+// checking it against the bytes there, so a corrupt length zero-filled up to
+// 16 GB (libFuzzer: malloc(4831838208) from an 8 kB bag).
+thread_local std::size_t t_max_elements = std::numeric_limits<std::size_t>::max();
+
+// Sets t_max_elements while one message is decoded.
+struct DecodeLimit {
+  explicit DecodeLimit(std::size_t message_bytes) { t_max_elements = message_bytes + 1; }
+  ~DecodeLimit() { t_max_elements = std::numeric_limits<std::size_t>::max(); }
+  DecodeLimit(const DecodeLimit&) = delete;
+  DecodeLimit& operator=(const DecodeLimit&) = delete;
+};
+
 // Noetic-era generated headers name `ContainerAllocator::template
 // rebind<T>::other`, which C++20 removed from std::allocator. This allocator
-// still has it, so the official headers and serializers compile unchanged.
+// still has it, so the official headers and serializers compile unchanged;
+// and it refuses what no message could hold (t_max_elements).
 template <class T>
 struct RebindAllocator : std::allocator<T> {
   RebindAllocator() = default;
@@ -50,88 +72,16 @@ struct RebindAllocator : std::allocator<T> {
   struct rebind {
     using other = RebindAllocator<U>;
   };
+  T* allocate(std::size_t n) {
+    if (n > t_max_elements)
+      throw std::length_error("an array of " + std::to_string(n) + " elements in a message of " +
+                              std::to_string(t_max_elements - 1) + " bytes (a corrupt length)");
+    return std::allocator<T>::allocate(n);
+  }
 };
 
 using ScanMsg = sensor_msgs::LaserScan_<RebindAllocator<void>>;
 using OdomMsg = nav_msgs::Odometry_<RebindAllocator<void>>;
-
-std::uint32_t u32_le(const unsigned char* b) {
-  return static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
-         static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24;
-}
-
-std::uint32_t read_u32(std::ifstream& in, const std::string& path, std::uint64_t record_at) {
-  unsigned char b[4];
-  if (!in.read(reinterpret_cast<char*>(b), 4))
-    throw input_error(path, "", "truncated bag: record at byte " + std::to_string(record_at) + " is cut off");
-  return u32_le(b);
-}
-
-// Value of field `name` in a record header ({u32 len, "name=value"}...);
-// empty if absent. Not ros::Header::parse: that one logs to stderr.
-std::string header_field(const std::string& header, const std::string& name) {
-  std::size_t i = 0;
-  while (i + 4 <= header.size()) {
-    const std::uint32_t len = u32_le(reinterpret_cast<const unsigned char*>(header.data() + i));
-    if (len > header.size() - i - 4) break;
-    const std::string_view f(header.data() + i + 4, len);
-    if (f.size() > name.size() && f.substr(0, name.size()) == name && f[name.size()] == '=')
-      return std::string(f.substr(name.size() + 1));
-    i += 4 + len;
-  }
-  return {};
-}
-
-// Bag v2.0 = "#ROSBAG V2.0\n" then records {u32 header_len, header, u32
-// data_len, data}. A chunk record's "size" is its uncompressed size; the
-// INDEX_DATA records after it hold `count` entries {u32 sec, u32 nsec, u32
-// offset into that chunk}. Other versions are left to rosbag_storage.
-void check_index_offsets(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return;  // rosbag reports it
-  const std::uint64_t file_size = static_cast<std::uint64_t>(in.tellg());
-  in.seekg(0);
-  const std::string magic = "#ROSBAG V" + rosbag::VERSION + "\n";
-  std::string first(magic.size(), '\0');
-  if (!in.read(first.data(), static_cast<std::streamsize>(first.size())) || first != magic) return;
-  const auto corrupt = [&](std::uint64_t at, const std::string& what) {
-    return input_error(path, "", "corrupt or truncated bag: record at byte " + std::to_string(at) + ": " + what);
-  };
-  std::uint64_t chunk_size = 0;
-  std::string header;
-  for (std::uint64_t pos = magic.size(); pos < file_size;) {
-    const std::uint32_t header_len = read_u32(in, path, pos);
-    if (header_len > file_size - pos - 4) throw corrupt(pos, "header overruns the file");
-    header.resize(header_len);
-    in.read(header.data(), header_len);
-    const std::uint32_t data_len = read_u32(in, path, pos);
-    const std::uint64_t data_at = pos + 8 + header_len;
-    if (data_at > file_size || data_len > file_size - data_at) throw corrupt(pos, "data overruns the file");
-    const std::string op = header_field(header, rosbag::OP_FIELD_NAME);
-    const auto u32_field = [&](const std::string& name) {
-      const std::string v = header_field(header, name);
-      return v.size() == 4 ? u32_le(reinterpret_cast<const unsigned char*>(v.data())) : 0u;
-    };
-    if (op.size() == 1 && static_cast<unsigned char>(op[0]) == rosbag::OP_CHUNK) {
-      chunk_size = u32_field(rosbag::SIZE_FIELD_NAME);
-    } else if (op.size() == 1 && static_cast<unsigned char>(op[0]) == rosbag::OP_INDEX_DATA) {
-      const std::uint32_t count = u32_field(rosbag::COUNT_FIELD_NAME);
-      if (static_cast<std::uint64_t>(count) * 12 != data_len)
-        throw corrupt(pos, "index of " + std::to_string(count) + " entries in " + std::to_string(data_len) + " bytes");
-      for (std::uint32_t i = 0; i < count; ++i) {
-        read_u32(in, path, pos);  // sec
-        read_u32(in, path, pos);  // nsec
-        const std::uint32_t offset = read_u32(in, path, pos);
-        // A message record needs at least its two length fields inside the chunk.
-        if (static_cast<std::uint64_t>(offset) + 8 > chunk_size)
-          throw corrupt(pos, "index points to offset " + std::to_string(offset) + " of a " +
-                                 std::to_string(chunk_size) + "-byte chunk");
-      }
-    }
-    pos = data_at + data_len;
-    in.seekg(static_cast<std::streamoff>(pos));
-  }
-}
 
 template <class Msg>
 void check_connections(const std::string& path, rosbag::View& view, const std::string& topic) {
@@ -200,7 +150,7 @@ LaserLog read_bag(const std::string& path, const std::string& scan_topic, const 
                   double max_odom_gap_s) {
   // Before any open: a FIFO would block, /dev/zero be walked for ever.
   require_regular_file(path, "ROS bag");
-  check_index_offsets(path);
+  detail::check_framing(path);
   rosbag::Bag bag;
   bag.open(path, rosbag::bagmode::Read);
   rosbag::View view(bag);  // not const: its accessors are not
@@ -213,10 +163,12 @@ LaserLog read_bag(const std::string& path, const std::string& scan_topic, const 
   for (const rosbag::MessageInstance& m : view) {
     const std::string& topic = m.getTopic();
     if (topic == scan_topic) {
+      const DecodeLimit limit(m.size());
       const boost::shared_ptr<ScanMsg> msg = m.instantiate<ScanMsg>();
       if (!msg) throw input_error(path, where(topic, scan_index), "cannot be read as " + m.getDataType());
       add_scan(path, topic, scan_index++, *msg, log);
     } else if (topic == odom_topic) {
+      const DecodeLimit limit(m.size());
       const boost::shared_ptr<OdomMsg> msg = m.instantiate<OdomMsg>();
       if (!msg) throw input_error(path, where(topic, odom_index), "cannot be read as " + m.getDataType());
       add_odom(path, topic, odom_index++, *msg, log);

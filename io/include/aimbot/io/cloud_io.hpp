@@ -6,10 +6,11 @@
 // Failure: a malformed file throws InputError naming the file and the header
 // key or line (hal/error.hpp). Writers go through a temp file + rename (atomic).
 //
-// Points with a non-finite x, y or z (or a normal that is not finite or is
-// zero) are dropped and counted in dropped_non_finite, never passed on and
-// never an error: organised clouds (Kinect, Xtion, PCL) mark "no return" with
-// NaN, so a NaN point is valid data, not a corrupt file.
+// Points with a non-finite x, y or z (as stored, in float: a double beyond
+// +-3.4e38 counts) or a normal that is not finite or is zero are dropped and
+// counted in dropped_non_finite, never passed on and never an error:
+// organised clouds (Kinect, Xtion, PCL) mark "no return" with NaN, so a NaN
+// point is valid data, not a corrupt file.
 //
 // Refused before anything is allocated (InputError naming the key):
 //  - a path that is not a regular file (missing, folder, FIFO, device);

@@ -97,8 +97,9 @@ bool carmen_gzip_supported();
 // leaves only the last scan (8.8 ms after the last odometry) without odom.
 // Messages on other topics are counted in skipped_messages.
 // Throws InputError "FILE: what" when the file is not a readable bag
-// (missing, not a regular file, checked before opening as above; truncated,
-// corrupt), when a topic carries another message type
+// (missing, not a regular file, checked before opening as above; a first
+// line other than "#ROSBAG V2.0"; truncated, corrupt), when a topic carries
+// another message type
 // or definition (md5sum), when there is no scan on scan_topic, and
 // "FILE: message K on TOPIC: what" for a scan without beams or a non-finite
 // stamp or pose.

@@ -5,7 +5,9 @@
 // (camera, comments) are skipped; a missing file gives an empty map. A path
 // that exists but is not a regular file (a folder, a FIFO, which would block,
 // a device such as /dev/zero, which never ends) or cannot be resolved (a
-// symlink loop, an over-long name) throws InputError naming it.
+// symlink loop, an over-long name) throws InputError naming it, and so does
+// a bmesh pose that breaks checked_pose.hpp's rule (|t| beyond 1e6 m, a
+// quaternion norm more than 1% from 1), naming its line.
 #pragma once
 
 #include <filesystem>
@@ -18,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "aimbot/hal/input_file.hpp"
+#include "aimbot/io/checked_pose.hpp"
 
 namespace aimbot::io {
 
@@ -28,14 +31,20 @@ inline std::map<std::string, Eigen::Isometry3d> read_stanford_conf(const std::st
   if (!path.empty() && std::filesystem::status(path, ec).type() == std::filesystem::file_type::not_found) return poses;
   require_regular_file(path, "Stanford .conf");
   std::ifstream in(path);
+  int line_no = 0;
   for (std::string line; std::getline(in, line);) {
+    ++line_no;
     std::istringstream ss(line);
     std::string kind, file;
     double tx, ty, tz, qx, qy, qz, qw;
     if (!(ss >> kind >> file >> tx >> ty >> tz >> qx >> qy >> qz >> qw) || kind != "bmesh") continue;
+    // The rule every pose file follows: a 1e308 translation or an all-zero
+    // quaternion (a zero "rotation") is refused, not passed on.
+    const Eigen::Isometry3d T = checked_pose(Eigen::Vector3d(tx, ty, tz), Eigen::Quaterniond(qw, qx, qy, qz), path,
+                                             "line " + std::to_string(line_no));
     Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
-    M.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix().transpose();
-    M.translation() = Eigen::Vector3d(tx, ty, tz);
+    M.linear() = T.linear().transpose();
+    M.translation() = T.translation();
     poses[file] = M;
   }
   return poses;
