@@ -83,7 +83,8 @@ Records chunk_records(std::string_view c, Corrupt&& corrupt) {
     const std::uint32_t data_len = u32_le(reinterpret_cast<const unsigned char*>(c.data() + at + 4 + header_len));
     if (data_len > c.size() - at - 8 - header_len) throw corrupt(where + ": data overruns the chunk");
     const int op = op_of(header);
-    if (!fields_framed(header) || (op == rosbag::OP_CONNECTION && !fields_framed(c.substr(at + 8 + header_len, data_len))))
+    const bool connection = op == rosbag::OP_CONNECTION;
+    if (!fields_framed(header) || (connection && !fields_framed(c.substr(at + 8 + header_len, data_len))))
       throw corrupt(where + ": a header field overruns its header");
     out.emplace_back(at, op);
     at += 8 + std::size_t{header_len} + data_len;
@@ -131,7 +132,8 @@ void check_framing(const std::string& path) {
       const auto* b = reinterpret_cast<const unsigned char*>(v.data());
       return v.size() == 8 ? u32_le(b) | std::uint64_t{u32_le(b + 4)} << 32 : 0u;
     };
-    const bool uncompressed_chunk = op == rosbag::OP_CHUNK && header_field(header, rosbag::COMPRESSION_FIELD_NAME) == rosbag::COMPRESSION_NONE;
+    const bool uncompressed_chunk =
+        op == rosbag::OP_CHUNK && header_field(header, rosbag::COMPRESSION_FIELD_NAME) == rosbag::COMPRESSION_NONE;
     if (op == rosbag::OP_CONNECTION || uncompressed_chunk) {
       data.resize(data_len);
       in.read(data.data(), data_len);
@@ -145,7 +147,8 @@ void check_framing(const std::string& path) {
       chunk_size = u32_field(rosbag::SIZE_FIELD_NAME);
       chunk_inspected = uncompressed_chunk;
       if (uncompressed_chunk && chunk_size != data_len)
-        throw corrupt("uncompressed chunk of size " + std::to_string(chunk_size) + " holds " + std::to_string(data_len) + " bytes");
+        throw corrupt("uncompressed chunk of size " + std::to_string(chunk_size) + " holds " + std::to_string(data_len) +
+                      " bytes");
       if (uncompressed_chunk) chunk = chunk_records(data, [&](const std::string& w) { return corrupt("chunk: " + w); });
     } else if (op == rosbag::OP_INDEX_DATA) {
       const std::uint32_t count = u32_field(rosbag::COUNT_FIELD_NAME);
@@ -156,7 +159,8 @@ void check_framing(const std::string& path) {
         read_u32(in, path, pos);  // nsec
         const std::uint32_t offset = read_u32(in, path, pos);
         // A message record needs at least its two length fields inside the chunk.
-        if (static_cast<std::uint64_t>(offset) + 8 > chunk_size || (chunk_inspected && op_at(chunk, offset) != rosbag::OP_MSG_DATA))
+        if (static_cast<std::uint64_t>(offset) + 8 > chunk_size ||
+            (chunk_inspected && op_at(chunk, offset) != rosbag::OP_MSG_DATA))
           throw corrupt("index points to offset " + std::to_string(offset) + " of a " + std::to_string(chunk_size) +
                         "-byte chunk, where no message starts");
       }

@@ -37,12 +37,10 @@ void fuzz_cola_a(const std::uint8_t* data, std::size_t size) {
   check_contract("cola_a", [&] {
     framer.feed(bytes, size / 2);
     framer.feed(bytes + size / 2, size - size / 2);
-    hal::real::ScanSequence sequence;
     int telegrams = 0;
     while (const std::optional<std::string> body = framer.next()) {
       expect(body->size() <= hal::real::kMaxTelegramBytes, "cola_a", "a framed body is at most kMaxTelegramBytes");
       parse_telegram(*body);
-      sequence.add(static_cast<std::uint32_t>(body->size()));
       ++telegrams;
     }
     expect(telegrams <= static_cast<int>(size / 2), "cola_a", "each telegram takes an STX and an ETX");

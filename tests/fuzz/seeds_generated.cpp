@@ -97,14 +97,17 @@ std::map<std::string, std::vector<std::string>> make_seeds() {
   const std::string p5 = std::string("P5\n4 3\n255\n") + std::string("\x00\xfe\xcd\x00\xfe\xfe\xcd\x00\x10\x80\xf0\xff", 12);
   const std::string p2 = "P2\n# written by hand\n3 2\n15\n0 15 7\n15 0 3\n";
   const std::string p5_16 = std::string("P5 2 2 1000\n") + std::string("\x00\x00\x03\xe8\x01\xf4\x00\x10", 8);
-  s["map"] = {yaml + marker + p5, yaml + "mode: scale\n" + marker + p2, "image: map.pgm\nresolution: 0.1\norigin: [0, 0, 1.57]\nnegate: 1\noccupied_thresh: 0.9\nfree_thresh: 0.1\nmode: raw\n" + marker + p5_16,
+  const std::string raw_yaml =
+      "image: map.pgm\nresolution: 0.1\norigin: [0, 0, 1.57]\nnegate: 1\noccupied_thresh: 0.9\nfree_thresh: 0.1\nmode: raw\n";
+  s["map"] = {yaml + marker + p5, yaml + "mode: scale\n" + marker + p2, raw_yaml + marker + p5_16,
               yaml + "mode: trinary\n" + marker + p2, yaml};
 
   s["ply"] = {written("a.ply", [](const std::string& p) { io::write_ply(p, small_cloud(true, true)); }),
               written("b.ply", [](const std::string& p) { io::write_ply(p, small_cloud(false, false)); }),
-              "ply\nformat ascii 1.0\ncomment hand-written\nelement camera 1\nproperty float f\nelement vertex 3\nproperty float x\nproperty float y\n"
-              "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nelement face 1\nproperty list uchar int vertex_indices\n"
-              "end_header\n0.5\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 nan 0 0 255\n3 0 1 2\n",
+              "ply\nformat ascii 1.0\ncomment hand-written\nelement camera 1\nproperty float f\nelement vertex 3\n"
+              "property float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+              "property uchar blue\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+              "0.5\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 nan 0 0 255\n3 0 1 2\n",
               "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\nproperty double z\nproperty float nx\n"
               "property float ny\nproperty float nz\nend_header\n1 2 3 0 0 1\n4 5 6 0 1 0\n"};
 
