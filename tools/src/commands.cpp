@@ -40,7 +40,7 @@ void sense(const SenseOptions& o) {
     write_depth_png(*frame, o.out_dir + "/depth.png");
     write_colour_png(*frame, o.out_dir + "/colour.png");
     // Raw depth (no smoothing): the reading as the sensor gave it.
-    io::write_pcd(o.out_dir + "/cloud.pcd", stack::rgbd_to_cloud(*frame, 1, stack::DepthSmoothing{0}), s.true_T_world_camera());
+    io::write_pcd(o.out_dir + "/cloud.pcd", stack::rgbd_to_cloud(*frame, 1, stack::DepthSmoothing{0}), s.true_T_world_camera_at_last_frame());
   }
   if (imu) {
     std::ostringstream f;
