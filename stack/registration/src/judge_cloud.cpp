@@ -31,19 +31,6 @@ std::vector<Eigen::Vector3f> normals_of(const std::vector<Eigen::Matrix3f>& covs
   return n;
 }
 
-// Median distance to the nearest other point over a sample of at most 2000.
-double median_spacing(const std::vector<Eigen::Vector3f>& points, const KdTree& tree) {
-  std::vector<float> d;
-  const std::size_t step = std::max<std::size_t>(1, points.size() / 2000);
-  int idx[2];
-  float d2[2];
-  for (std::size_t i = 0; i < points.size(); i += step)
-    if (tree.knn(points[i], 2, 1e30f, idx, d2) == 2) d.push_back(std::sqrt(d2[1]));
-  if (d.empty()) return 0.0;
-  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
-  return d[d.size() / 2];
-}
-
 // RMS distance of up to 8 neighbours within 3 * scale from a point's
 // tangent plane, over a sample of at most 2000 points with a normal: what
 // noise and curvature leave between two samplings of one surface.
@@ -65,6 +52,19 @@ double roughness(const JudgeCloud& c, double scale_m) {
 }
 
 }  // namespace
+
+// Median distance to the nearest other point over a sample of at most 2000.
+double median_spacing(const std::vector<Eigen::Vector3f>& points, const KdTree& tree) {
+  std::vector<float> d;
+  const std::size_t step = std::max<std::size_t>(1, points.size() / 2000);
+  int idx[2];
+  float d2[2];
+  for (std::size_t i = 0; i < points.size(); i += step)
+    if (tree.knn(points[i], 2, 1e30f, idx, d2) == 2) d.push_back(std::sqrt(d2[1]));
+  if (d.empty()) return 0.0;
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
 
 double inlier_distance(const RegistrationOptions& o, double spacing_m) {
   if (o.inlier_distance_m > 0) return o.inlier_distance_m;

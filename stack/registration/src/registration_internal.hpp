@@ -79,6 +79,9 @@ struct JudgeCloud {
   std::vector<Eigen::Vector3f> gradient;
   KdTree tree;
 };
+// Median distance to the nearest other point over a sample of at most 2000
+// points (0 for fewer than two).
+double median_spacing(const std::vector<Eigen::Vector3f>& points, const KdTree& tree);
 JudgeCloud judge_cloud(const PointCloud& cloud, const RegistrationOptions& options, bool target);
 // From Fast's finest target level (no second pass over the raw cloud).
 JudgeCloud judge_cloud(const GicpLevel& finest_target_level);

@@ -10,6 +10,7 @@
 
 #include "aimbot/stack/kdtree.hpp"
 #include "aimbot/stack/registration.hpp"
+#include "registration_internal.hpp"
 #include "voxel_hash.hpp"
 
 namespace aimbot::stack {
@@ -17,16 +18,7 @@ namespace {
 
 double median_spacing(const std::vector<Eigen::Vector3f>& points) {
   if (points.size() < 2) return 0.0;
-  const KdTree tree(points);
-  std::vector<float> d;
-  const std::size_t step = std::max<std::size_t>(1, points.size() / 2000);
-  int idx[2];
-  float d2[2];
-  for (std::size_t i = 0; i < points.size(); i += step)
-    if (tree.knn(points[i], 2, 1e30f, idx, d2) == 2) d.push_back(std::sqrt(d2[1]));
-  if (d.empty()) return 0.0;
-  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
-  return d[d.size() / 2];
+  return detail::median_spacing(points, KdTree(points));
 }
 
 // Diagonal of the box from the 2nd to the 98th percentile per axis (a few
