@@ -1,4 +1,4 @@
-add_library(aimbot_stack_odometry src/wheel_odometry.cpp)
+add_library(aimbot_stack_odometry src/wheel_odometry.cpp src/odometry_extrapolator.cpp)
 target_include_directories(aimbot_stack_odometry PUBLIC include)
 target_link_libraries(aimbot_stack_odometry PUBLIC aimbot_hal)
 aimbot_warnings(aimbot_stack_odometry)

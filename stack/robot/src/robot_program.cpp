@@ -115,21 +115,29 @@ void RobotProgram::read_sensors() {
   const hal::Stamp now = io_.clock->now();
   if (io_.drive) {
     const hal::Pose2 before = wheel_pose_;
-    wheel_pose_ = wheel_odometry_.update(io_.drive->ticks());
+    const hal::WheelTicks ticks = io_.drive->ticks();
+    wheel_pose_ = wheel_odometry_.update(ticks);
+    ticks_stamp_ = ticks.stamp;
     if (std::hypot(wheel_pose_.x_m - before.x_m, wheel_pose_.y_m - before.y_m) > 1e-6 ||
         std::abs(wheel_pose_.yaw_rad - before.yaw_rad) > 1e-6)
       last_moved_s_ = now;
   } else if (io_.odometry) {
     if (const auto p = io_.odometry->pose()) wheel_pose_ = *p;
+    ticks_stamp_ = now;
   }
   const std::optional<hal::ImuSample> imu = io_.imu ? io_.imu->take_sample() : std::nullopt;
   const std::optional<hal::LaserScan> scan = io_.laser->take_scan();
   // The EKF predicts with the odometry increment since its last prediction
   // and fuses the gyro integrated over the same interval: odometry enters at
   // the sensors' times, not at every tick.
+  // At the reading's own time: a real device's scan arrived up to a tick
+  // before now (the simulator's arrive at now), and the scan matcher's
+  // increment runs between scan stamps.
   if ((imu || scan) && (io_.drive || io_.odometry)) {
-    localizer_.add_odometry(wheel_pose_, now);
-    if (log_) log_->odometry(wheel_pose_, now);
+    const hal::Stamp at = scan ? scan->stamp : imu->stamp;
+    const hal::Pose2 odom = odometry_extrapolator_.at(wheel_pose_, ticks_stamp_, at);
+    localizer_.add_odometry(odom, at);
+    if (log_) log_->odometry(odom, at);
   }
   if (imu) {
     localizer_.add_imu(*imu);

@@ -28,6 +28,7 @@
 #include "aimbot/stack/robot/mission.hpp"
 #include "aimbot/stack/robot/robot_config.hpp"
 #include "aimbot/stack/robot/scan_tour.hpp"
+#include "aimbot/stack/odometry_extrapolator.hpp"
 #include "aimbot/stack/wheel_odometry.hpp"
 
 namespace aimbot::stack::robot {
@@ -117,7 +118,9 @@ class RobotProgram : private RobotActions {
   RobotConfig config_;
   hal::Pose2 T_base_laser_;
   WheelOdometry wheel_odometry_;
-  hal::Pose2 wheel_pose_;
+  hal::Pose2 wheel_pose_;              // at the newest reading
+  hal::Stamp ticks_stamp_ = 0.0;
+  OdometryExtrapolator odometry_extrapolator_;  // carries it to the readings' times
   Localizer localizer_;
   std::optional<hal::OccupancyGrid> saved_map_;
   costmap::GlobalCostmap global_;
