@@ -52,8 +52,16 @@ add_test(NAME layering.rules_hold
 file(GLOB AIMBOT_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
 foreach(scenario ${AIMBOT_SCENARIOS})
   get_filename_component(name ${scenario} NAME_WE)
-  add_test(NAME scenario.${name}
-    COMMAND aimbot run ${scenario} --out ${CMAKE_BINARY_DIR}/scenario_runs/${name})
+  if(name MATCHES "^real_emulated_")
+    # The real backend on emulated devices runs in real time: alone, so that
+    # no other test takes the cores its robot program and world share.
+    add_test(NAME scenario.${name}
+      COMMAND aimbot emulate ${scenario} --out ${CMAKE_BINARY_DIR}/scenario_runs/${name} --quiet)
+    set_tests_properties(scenario.${name} PROPERTIES RUN_SERIAL TRUE)
+  else()
+    add_test(NAME scenario.${name}
+      COMMAND aimbot run ${scenario} --out ${CMAKE_BINARY_DIR}/scenario_runs/${name})
+  endif()
   set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 900 LABELS scenario)
 endforeach()
 
@@ -133,6 +141,10 @@ target_link_libraries(test_navigation PRIVATE aimbot_stack_navigation)
 # The real robot's drivers without hardware (issue 13).
 aimbot_test(test_drivers test_cola_a.cpp test_sick_lms1xx.cpp test_microstrain_gx1.cpp test_smartmotor_drive.cpp test_pwm_pan_tilt.cpp test_openni2_camera.cpp)
 target_link_libraries(test_drivers PRIVATE aimbot_hal_real)
+
+# The real backend on the simulated robot's emulated devices (issue 13).
+aimbot_test(test_emulated_devices test_emulated_devices.cpp)
+target_link_libraries(test_emulated_devices PRIVATE aimbot_hal_real aimbot_sim_devices aimbot_io)
 
 aimbot_test(test_exploration test_exploration.cpp)
 target_link_libraries(test_exploration PRIVATE aimbot_stack_exploration)

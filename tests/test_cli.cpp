@@ -35,6 +35,32 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
 
 }
 
+// The real backend: its devices named in the scenario, a file or --devices;
+// what is missing or misspelt is one line naming it.
+TEST(Cli, RealBackendDevicesAreCheckedBeforeAnythingMoves) {
+  const std::string dir = aimbot::test::temp_dir("real");
+  aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
+  const std::string mission = "start: {x_m: 1, y_m: 1}\nstack: {localization: {mode: slam}}\nmission: {scan: false}\n";
+  aimbot::test::write_file(dir + "/real.yaml", "backend: real\n" + mission);
+  expect_one_line_error(run("run " + dir + "/real.yaml --out " + dir + "/o", dir), {"real.yaml", "needs its devices"});
+  aimbot::test::write_file(dir + "/typo.yaml", "backend: real\n" + mission + "devices: {lidar: {port: 2111}}\n");
+  expect_one_line_error(run("run " + dir + "/typo.yaml --out " + dir + "/o", dir), {"typo.yaml", "devices.lidar", "unknown key"});
+  aimbot::test::write_file(dir + "/port.yaml", "backend: real\n" + mission + "devices: {laser: {port: 70000}}\n");
+  expect_one_line_error(run("run " + dir + "/port.yaml --out " + dir + "/o", dir), {"port.yaml", "devices.laser.port"});
+  aimbot::test::write_file(dir + "/gone.yaml", "backend: real\n" + mission + "devices_file: nothere.yaml\n");
+  expect_one_line_error(run("run " + dir + "/gone.yaml --out " + dir + "/o", dir), {"nothere.yaml"});
+  aimbot::test::write_file(dir + "/devices.yaml", "startup_timeout_s: 0.3\nlaser: {host: 127.0.0.1, port: 1, connect_timeout_s: 0.1}\n");
+  expect_one_line_error(run("run " + dir + "/real.yaml --devices " + dir + "/devices.yaml --out " + dir + "/o", dir),
+                        {"devices.yaml", "devices.laser", "no scan"});
+  aimbot::test::write_file(dir + "/sim.yaml", "world: room.sdf\n" + mission);
+  expect_one_line_error(run("run " + dir + "/sim.yaml --devices " + dir + "/devices.yaml --out " + dir + "/o", dir), {"--devices goes with"});
+  expect_one_line_error(run("run " + dir + "/sim.yaml --backend robot --out " + dir + "/o", dir), {"--backend", "unknown backend"});
+  expect_one_line_error(run("emulate " + dir + "/sim.yaml --out " + dir + "/o", dir), {"sim.yaml", "backend: real"});
+  expect_one_line_error(run("emulate " + dir + "/real.yaml --out " + dir + "/o", dir), {"real.yaml", "world"});
+  aimbot::test::write_file(dir + "/goals.yaml", "world: room.sdf\nstart: {x_m: 1, y_m: 1}\ngoals: {count: 2}\n");
+  expect_one_line_error(run("run " + dir + "/goals.yaml --backend real --out " + dir + "/o", dir), {"goals.yaml", "not a scripted drive or goal harness"});
+}
+
 TEST(Cli, SlamCommandsRejectBadLogsAndRelations) {
   const std::string dir = aimbot::test::temp_dir("slam");
   expect_one_line_error(run("slam " + dir + "/none.clf --out " + dir + "/o", dir), {"none.clf"});

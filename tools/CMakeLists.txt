@@ -2,6 +2,8 @@
 add_library(aimbot_tools
   src/scenario.cpp
   src/run_scenario.cpp
+  src/run_real.cpp
+  src/emulate_command.cpp
   src/backend_factory.cpp
   src/frame_io.cpp
   src/commands.cpp
@@ -30,7 +32,7 @@ add_library(aimbot_tools
 target_include_directories(aimbot_tools PUBLIC src)
 target_compile_definitions(aimbot_tools PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(aimbot_tools
-  PUBLIC aimbot_sim aimbot_eval aimbot_io aimbot_stack_odometry aimbot_stack_pipeline aimbot_stack_localization aimbot_stack_reconstruction aimbot_hal_replay aimbot_stack_planning aimbot_stack_registration aimbot_stack_robot
+  PUBLIC aimbot_sim aimbot_sim_devices aimbot_hal_real aimbot_eval aimbot_io aimbot_stack_odometry aimbot_stack_pipeline aimbot_stack_localization aimbot_stack_reconstruction aimbot_hal_replay aimbot_stack_planning aimbot_stack_registration aimbot_stack_robot
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 aimbot_warnings(aimbot_tools)
 

@@ -1,8 +1,28 @@
 #include "backend_factory.hpp"
 
+#include <csignal>
+
 #include "aimbot/hal/error.hpp"
 
 namespace aimbot::tools {
+namespace {
+
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void on_stop_signal(int) { g_stop = true; }
+
+}  // namespace
+
+std::atomic<bool>& stop_requested() { return g_stop; }
+
+void install_stop_signals() {
+  struct sigaction a {};
+  a.sa_handler = on_stop_signal;
+  sigemptyset(&a.sa_mask);
+  sigaction(SIGINT, &a, nullptr);
+  sigaction(SIGTERM, &a, nullptr);
+}
 
 BackendHandle make_backend(const Scenario& sc, const hal::RobotDescription& robot, std::uint64_t seed, const hal::Pose2* start) {
   BackendHandle h;
@@ -22,8 +42,14 @@ BackendHandle make_backend(const Scenario& sc, const hal::RobotDescription& robo
       h.backend = std::move(r);
       break;
     }
-    case hal::BackendKind::kReal:
-      throw input_error(sc.path, "backend", "the real robot's drivers are not built yet (issue 13)");
+    case hal::BackendKind::kReal: {
+      if (!sc.devices) throw input_error(sc.path, "backend", "real needs its devices: a `devices:` block, `devices_file:` or --devices FILE");
+      install_stop_signals();
+      auto r = std::make_unique<hal::real::RealBackend>(*sc.devices, robot, &g_stop);
+      h.real = r.get();
+      h.backend = std::move(r);
+      break;
+    }
   }
   return h;
 }

@@ -18,6 +18,7 @@
 #include "aimbot/sim/groundtruth.hpp"
 #include "aimbot/sim/world_generator.hpp"
 #include "commands.hpp"
+#include "emulate_command.hpp"
 #include "compare_pose_command.hpp"
 #include "plan_command.hpp"
 #include "reconstruct_command.hpp"
@@ -42,6 +43,8 @@ const char* kUsage =
     "usage:\n"
     "  aimbot run SCENARIO.yaml --out DIR [--seed N] [--world WORLD.sdf --start X Y YAW_DEG] [--quiet] [--resume]\n"
     "                                       (--resume: a killed mission goes on from DIR's checkpoint)\n"
+    "  aimbot run SCENARIO.yaml --backend real [--devices ROBOT.yaml] --out DIR   (the robot's own devices)\n"
+    "  aimbot emulate SCENARIO.yaml --out DIR   (a real-backend scenario on the simulated robot's emulated devices)\n"
     "  aimbot sweep SCENARIO.yaml --out DIR [--seeds 1-20] [--worlds 1-5] [--jobs N]   (worlds: generator seeds)\n"
     "  aimbot report RUN_DIR                (report.html again from RUN_DIR/metrics.json and its images)\n"
     "  aimbot sense WORLD.sdf --pose X Y YAW_DEG --out DIR [--pan DEG] [--tilt DEG] [--seed N]\n"
@@ -122,9 +125,21 @@ std::uint64_t parse_seed(const Args& a) {
 }
 
 int cmd_run(int argc, char** argv) {
-  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}, {"--world", 1}, {"--start", 3}, {"--resume", 0}});
+  const Args a = parse_args(argc, argv, 2,
+                            {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}, {"--world", 1}, {"--start", 3}, {"--resume", 0}, {"--backend", 1}, {"--devices", 1}});
   if (a.positional.size() != 1) throw InputError("command line: run takes one SCENARIO.yaml");
   aimbot::tools::Scenario sc = aimbot::tools::load_scenario(a.positional[0]);
+  // The same scenario on another backend: `--backend real --devices ROBOT.yaml`.
+  if (a.flag("--backend")) {
+    const std::string name = a.need("--backend");
+    if (!aimbot::hal::parse_backend(name, &sc.backend)) throw InputError("command line: --backend: unknown backend '" + name + "' (sim, replay, real)");
+    if (sc.backend == aimbot::hal::BackendKind::kReplay) throw InputError("command line: --backend replay: give the log in the scenario (backend: replay, log: FILE)");
+    aimbot::tools::check_backend_fits(sc);
+  }
+  if (a.flag("--devices")) {
+    if (sc.backend != aimbot::hal::BackendKind::kReal) throw InputError("command line: --devices goes with the real backend (--backend real)");
+    sc.devices = aimbot::hal::real::load_real_devices(a.need("--devices"));
+  }
   // Another world for the same task (a sweep over generated worlds): its
   // start pose comes with it.
   if (a.flag("--world") != nullptr) {
@@ -295,6 +310,11 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "run") return cmd_run(argc, argv);
     if (cmd == "sweep") return cmd_sweep(argc, argv);
+    if (cmd == "emulate") {
+      const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--quiet", 0}});
+      if (a.positional.size() != 1) throw InputError("command line: emulate takes one SCENARIO.yaml");
+      return aimbot::tools::emulate_command(a.positional[0], a.need("--out"), a.flag("--quiet") != nullptr);
+    }
     if (cmd == "sense") return cmd_sense(argc, argv);
     if (cmd == "world") return cmd_world(argc, argv);
     if (cmd == "slam") return cmd_slam(argc, argv);

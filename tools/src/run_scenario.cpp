@@ -22,6 +22,7 @@
 #include "observer.hpp"
 #include "progress.hpp"
 #include "run_outputs.hpp"
+#include "run_real.hpp"
 #include "scripted_harness.hpp"
 
 namespace aimbot::tools {
@@ -100,15 +101,19 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   if (opt.resume) {
     if (!sc.mission.enabled) throw InputError(sc.path + ": --resume: only a mission (a `mission:` block) resumes");
     if (!sc.obstacles.empty()) throw InputError(sc.path + ": --resume: a mission with moving obstacles cannot resume yet");
+    if (sc.backend != hal::BackendKind::kSim) throw InputError(sc.path + ": --resume: only a simulated mission resumes (its judge's checkpoint holds the world)");
     resume = load_resume(sc, config.seed, opt.out_dir);
     if (!resume)
       std::fprintf(stderr, "%s: no checkpoint yet (the run ended before its tour began): the mission starts again\n", opt.out_dir.c_str());
   }
   clear_previous_outputs(opt.out_dir, resume.has_value());
-  const hal::RobotDescription robot = hal::load_robot_description(sc.robot_path);
+  // The real robot's devices file may name its own description.
+  const bool real_urdf = sc.backend == hal::BackendKind::kReal && sc.devices && !sc.devices->urdf.empty();
+  const hal::RobotDescription robot = hal::load_robot_description(real_urdf ? sc.devices->urdf : sc.robot_path);
   // A resumed run's world goes on where it was.
   BackendHandle backend = make_backend(sc, robot, config.seed, resume ? &resume->judge.true_pose : nullptr);
   if (backend.replay) return run_replay(sc, opt, robot, backend, wall_start);
+  if (backend.real) return run_real(sc, opt, robot, backend, wall_start);
   sim::Simulator& sim = *backend.sim;
   if (resume) sim.resume(resume->judge.sim);
   // The saved map a robot localizes in is the world's true grid, exported as

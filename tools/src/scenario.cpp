@@ -134,6 +134,18 @@ void read_reconstruction(const CheckedYaml& y, Scenario& s) {
 
 }  // namespace
 
+void check_backend_fits(const Scenario& s) {
+  const std::string& path = s.path;
+  if (s.backend == hal::BackendKind::kReplay && (s.robot_drives() || s.scripted()))
+    throw input_error(path, "backend", "a log cannot be driven: replay scenarios take no drive, stops, goals or tour");
+  if (!s.sim.faults.faults.empty() && s.backend != hal::BackendKind::kSim) throw input_error(path, "faults", "needs the simulator");
+  if (s.backend == hal::BackendKind::kReal) {
+    if (s.scripted() || s.goals.enabled)
+      throw input_error(path, "backend", "the real robot runs the robot program's own tasks (mission, scan_tour), not a scripted drive or goal harness");
+    if (!s.obstacles.empty()) throw input_error(path, "obstacles", "needs the simulator");
+  }
+}
+
 Scenario load_scenario(const std::string& path) {
   const CheckedYaml y = CheckedYaml::load_file(path);
   Scenario s;
@@ -143,7 +155,12 @@ Scenario load_scenario(const std::string& path) {
   const std::string backend_name = y.string("backend", "sim");
   if (!hal::parse_backend(backend_name, &s.backend)) throw input_error(path, "backend", "unknown backend '" + backend_name + "' (sim, replay, real)");
   if (s.backend == hal::BackendKind::kReplay) s.log_path = relative_to(path, y.string("log"));
-  s.world_path = s.backend == hal::BackendKind::kSim ? relative_to(path, y.string("world")) : "";
+  // The real backend may name the world its emulator simulates.
+  if (s.backend == hal::BackendKind::kSim || (s.backend == hal::BackendKind::kReal && y.has("world")))
+    s.world_path = relative_to(path, y.string("world"));
+  if (y.has("devices") && y.has("devices_file")) throw input_error(path, "devices_file", "give devices inline or in a file, not both");
+  if (y.has("devices")) s.devices = hal::real::read_real_devices(y.child("devices"), fs::path(path).parent_path().string());
+  if (y.has("devices_file")) s.devices = hal::real::load_real_devices(relative_to(path, y.string("devices_file")));
   s.robot_path = y.has("robot") ? relative_to(path, y.string("robot")) : default_robot_path();
   s.sim.seed = static_cast<std::uint64_t>(y.number("seed", 1, 0, 9.0e15));
   s.duration_s = y.number("duration_s", s.duration_s, 0.01, 86400.0);
@@ -167,11 +184,9 @@ Scenario load_scenario(const std::string& path) {
   read_faults(y, s);
   read_reconstruction(y, s);
   s.robot.drive = s.robot_drives();
-  if (s.backend == hal::BackendKind::kReplay && (s.robot_drives() || s.scripted()))
-    throw input_error(path, "backend", "a log cannot be driven: replay scenarios take no drive, stops, goals or tour");
-  if (!s.sim.faults.faults.empty() && s.backend != hal::BackendKind::kSim) throw input_error(path, "faults", "needs the simulator");
 
   for (const CheckedYaml& o : y.child_list("obstacles")) s.obstacles.push_back(sim::read_obstacle(o));
+  check_backend_fits(s);
   for (const CheckedYaml& c : y.child_list("criteria")) {
     CriterionSpec spec{c.string("metric"), c.string("op"), c.number("threshold", -1e18, 1e18)};
     static const char* ops[] = {"<", "<=", ">", ">=", "==", "!="};

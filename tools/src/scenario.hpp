@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "aimbot/hal/real/real_devices.hpp"
 #include "aimbot/hal/robot_interfaces.hpp"
 #include "aimbot/hal/types.hpp"
 #include "aimbot/sim/physics.hpp"
@@ -76,6 +77,8 @@ struct Scenario {
   std::string description;
   hal::BackendKind backend = hal::BackendKind::kSim;
   std::string log_path;  // replay
+  // real: the devices (`devices:` inline or `devices_file:`, or --devices).
+  std::optional<hal::real::RealDevices> devices;
   std::string world_path;
   std::string robot_path;
   double duration_s = 600.0;
@@ -103,6 +106,12 @@ struct Scenario {
 
 // Paths in the file are relative to the file. Throws InputError.
 Scenario load_scenario(const std::string& path);
+
+// Checks what the scenario asks of its backend (a log cannot be driven, the
+// real robot has no scripted harness or goal harness, faults need the
+// simulator). Throws InputError naming the file; called again after the
+// command line changed the backend.
+void check_backend_fits(const Scenario& s);
 
 // The robot description used when a scenario names none.
 std::string default_robot_path();
