@@ -11,7 +11,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
   libopencv-dev libosmesa6-dev libembree-dev libbullet-dev libsdformat-dev liburdfdom-dev libtinyxml2-dev libconsole-bridge-dev libtinyobjloader-dev
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev zlib1g-dev
-  libpcl-dev libompl-dev libnanoflann-dev libopenni2-dev
+  libpcl-dev libompl-dev libnanoflann-dev libopenni2-dev cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 # The test set-up adds what only the tests need (tools/test.sh: chromium).
