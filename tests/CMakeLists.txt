@@ -1,14 +1,17 @@
 # Unit and integration tests (GoogleTest), scenario tests and layering checks.
 include(GoogleTest)
 
+# aimbot_test(NAME SOURCE... [PROPERTIES KEY VALUE...]): PROPERTIES are added
+# to (and override) the defaults of every test case, e.g. LABELS or TIMEOUT.
 function(aimbot_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(ARG "" "" "PROPERTIES" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     AIMBOT_DATA_DIR_DEFAULT="${AIMBOT_DATA_DIR}")
   aimbot_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
 
 aimbot_test(test_io test_map_io.cpp test_tum.cpp)
@@ -141,6 +144,8 @@ target_link_libraries(test_navigation PRIVATE aimbot_stack_navigation)
 # The real robot's drivers without hardware (issue 13).
 aimbot_test(test_drivers test_cola_a.cpp test_sick_lms1xx.cpp test_microstrain_gx1.cpp test_smartmotor_drive.cpp test_pwm_pan_tilt.cpp test_openni2_camera.cpp)
 target_link_libraries(test_drivers PRIVATE aimbot_hal_real)
+# ROS 2 interop over DDS (issue 13).
+include(${CMAKE_CURRENT_SOURCE_DIR}/dds_tests.cmake)
 
 # The real backend on the simulated robot's emulated devices (issue 13).
 aimbot_test(test_emulated_devices test_emulated_devices.cpp)
