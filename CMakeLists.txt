@@ -25,6 +25,7 @@ find_package(urdfdom REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(CycloneDDS 0.10 REQUIRED)  # hal/dds: ROS 2 over DDS
 
 # Warnings as errors on our code only (third-party headers come in as SYSTEM).
 # GCC 12 reports false -Wmaybe-uninitialized inside Eigen's inlined SSE

@@ -3,7 +3,6 @@
 # idlc from cyclonedds-tools generates the message types at build time).
 # Cyclone and the generated C types stay inside src/.
 enable_language(C)
-find_package(CycloneDDS 0.10 REQUIRED)
 find_program(AIMBOT_IDLC idlc REQUIRED)
 
 set(AIMBOT_ROS2_IDL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/idl CACHE INTERNAL "ROS 2 message IDL")
