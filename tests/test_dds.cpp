@@ -17,6 +17,7 @@
 #include <sstream>
 #include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
 
 #include "aimbot/hal/dds/ros2_bridge.hpp"
 #include "aimbot/hal/error.hpp"
@@ -33,7 +34,8 @@ using Clock = std::chrono::steady_clock;
 // dds_peer MODE DOMAIN, its stdout in a file; killed if it outlives the guard.
 class Peer {
  public:
-  Peer(const std::string& mode, int domain) : out_(testing::TempDir() + "dds_peer_" + mode + ".txt") {
+  Peer(const std::string& mode, int domain)
+      : out_(testing::TempDir() + "dds_peer_" + mode + "_" + std::to_string(domain) + "_" + std::to_string(getpid()) + ".txt") {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, out_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -75,8 +77,17 @@ class Peer {
 
 class Ros2BridgeTest : public testing::Test {
  protected:
-  void SetUp() override { setenv("CYCLONEDDS_URI", t::kLocalhostConfig, 1); }
-  void TearDown() override { unsetenv("CYCLONEDDS_URI"); }
+  void SetUp() override {
+    if (const char* uri = std::getenv("CYCLONEDDS_URI")) saved_uri_ = uri;
+    setenv("CYCLONEDDS_URI", t::kLocalhostConfig, 1);
+  }
+  void TearDown() override {
+    if (saved_uri_)
+      setenv("CYCLONEDDS_URI", saved_uri_->c_str(), 1);
+    else
+      unsetenv("CYCLONEDDS_URI");
+  }
+  std::optional<std::string> saved_uri_;
 
   static Ros2BridgeOptions options(int domain) {
     Ros2BridgeOptions o;
