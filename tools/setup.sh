@@ -10,7 +10,7 @@ PACKAGES=(
   build-essential cmake pkg-config ccache
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
   libopencv-dev libosmesa6-dev libembree-dev libbullet-dev libsdformat-dev liburdfdom-dev libtinyxml2-dev libconsole-bridge-dev libtinyobjloader-dev
-  librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev zlib1g-dev
+  librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libstd-msgs-dev libtf2-msgs-dev zlib1g-dev
   libpcl-dev libompl-dev libnanoflann-dev libopenni2-dev cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
 )

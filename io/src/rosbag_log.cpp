@@ -18,12 +18,11 @@
 // v2.0. Corrupt compressed data is caught by the bz2 checksum and truncation
 // by rosbag itself. check_framing closes the gap before rosbag opens the
 // file: it walks only the record framing, never decodes a message. Inside a
-// message, a corrupt array length is refused by RebindAllocator below.
-#include <nav_msgs/Odometry.h>
+// message, a corrupt array length is refused by RebindAllocator
+// (ros1_messages.hpp).
 #include <rosbag/bag.h>
 #include <rosbag/constants.h>
 #include <rosbag/view.h>
-#include <sensor_msgs/LaserScan.h>
 
 #include <algorithm>
 #include <cmath>
@@ -39,64 +38,16 @@
 #include "aimbot/hal/error.hpp"
 #include "aimbot/hal/input_file.hpp"
 #include "aimbot/io/laser_log.hpp"
+#include "ros1_messages.hpp"
 #include "rosbag_framing.hpp"
 
 namespace aimbot::io {
 namespace {
 
-// The most elements an array or string of the message being decoded can
-// have: one per byte of its serialized form (+1, a string's NUL). The
-// generated deserializers resize to a length read from the message before
-// checking it against the bytes there, so a corrupt length zero-filled up to
-// 16 GB (libFuzzer: malloc(4831838208) from an 8 kB bag).
-thread_local std::size_t t_max_elements = std::numeric_limits<std::size_t>::max();
-
-// Sets t_max_elements while one message is decoded.
-struct DecodeLimit {
-  explicit DecodeLimit(std::size_t message_bytes) { t_max_elements = message_bytes + 1; }
-  ~DecodeLimit() { t_max_elements = std::numeric_limits<std::size_t>::max(); }
-  DecodeLimit(const DecodeLimit&) = delete;
-  DecodeLimit& operator=(const DecodeLimit&) = delete;
-};
-
-// Noetic-era generated headers name `ContainerAllocator::template
-// rebind<T>::other`, which C++20 removed from std::allocator. This allocator
-// still has it, so the official headers and serializers compile unchanged;
-// and it refuses what no message could hold (t_max_elements).
-template <class T>
-struct RebindAllocator : std::allocator<T> {
-  RebindAllocator() = default;
-  template <class U>
-  RebindAllocator(const RebindAllocator<U>&) noexcept {}
-  template <class U>
-  struct rebind {
-    using other = RebindAllocator<U>;
-  };
-  T* allocate(std::size_t n) {
-    if (n > t_max_elements)
-      throw std::length_error("an array of " + std::to_string(n) + " elements in a message of " +
-                              std::to_string(t_max_elements - 1) + " bytes (a corrupt length)");
-    return std::allocator<T>::allocate(n);
-  }
-};
-
-using ScanMsg = sensor_msgs::LaserScan_<RebindAllocator<void>>;
-using OdomMsg = nav_msgs::Odometry_<RebindAllocator<void>>;
-
-template <class Msg>
-void check_connections(const std::string& path, rosbag::View& view, const std::string& topic) {
-  const std::string want_type = ros::message_traits::DataType<Msg>::value();
-  const std::string want_md5 = ros::message_traits::MD5Sum<Msg>::value();
-  for (const rosbag::ConnectionInfo* c : view.getConnections()) {
-    if (c->topic != topic) continue;
-    if (c->datatype != want_type)
-      throw input_error(path, "", "topic " + topic + " carries " + c->datatype + ", expected " + want_type);
-    if (c->md5sum != want_md5 && c->md5sum != "*")
-      throw input_error(path, "",
-                        "topic " + topic + ": " + want_type + " definition differs (md5sum " + c->md5sum +
-                            ", expected " + want_md5 + ")");
-  }
-}
+using detail::check_connections;
+using detail::DecodeLimit;
+using detail::OdomMsg;
+using detail::ScanMsg;
 
 std::string where(const std::string& topic, std::size_t index) {
   return "message " + std::to_string(index) + " on " + topic;
