@@ -158,3 +158,8 @@ target_link_libraries(test_exploration PRIVATE aimbot_stack_exploration)
 aimbot_test(test_robot_program test_robot_program.cpp test_checkpoint.cpp)
 target_link_libraries(test_robot_program PRIVATE aimbot_stack_robot aimbot_hal_replay aimbot_sim aimbot_eval aimbot_tools)
 add_subdirectory(fuzz)  # fuzz targets for every parser, test_fuzz, libFuzzer (issue 14 part 4)
+
+# Robot bags and the recorder (issue 13): round trips, bad bags, failed
+# writes, and a simulated run recorded then replayed into the same program.
+aimbot_test(test_record_replay test_robot_bag.cpp test_record_replay.cpp)
+target_link_libraries(test_record_replay PRIVATE aimbot_hal_replay aimbot_sim aimbot_stack_robot)
