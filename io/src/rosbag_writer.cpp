@@ -36,7 +36,7 @@ struct RosbagWriter::Impl {
   // The ROS time of `t_s`, given once on the exact-stamp topic.
   ros::Time time(const std::string& topic, double t_s) {
     const std::optional<ros::Time> r = ros_time_of(t_s);
-    if (!r) throw input_error(path, topic, "stamp " + std::to_string(t_s) + " s cannot be ROS time (finite, > -1 s, < 2^32 s)");
+    if (!r) throw input_error(path, topic, "stamp " + std::to_string(t_s) + " s cannot be ROS time (finite, > -1 s, < 4294967294 s)");
     if (stamped.insert(ns_of(*r)).second) {
       Float64Msg m;
       m.data = t_s;

@@ -22,7 +22,7 @@
 // Time. ROS 1 time is unsigned sec + nsec (resolution 1 ns) and cannot be 0,
 // while a simulated run starts at HAL stamp 0. A HAL stamp t is written as
 // ROS time round(t * 1e9) ns + kBagTimeOffset_s (an exact integer offset of
-// 1 s), so t must be finite, > -1 s and < 2^32 - 2 s. Header stamps hold the
+// 1 s), so t must be finite, > -1 s and < 4294967294 s. Header stamps hold the
 // reading's own stamp; the bag (receive) time is the HAL clock when the
 // robot program took, read or sent it. Nanoseconds cannot hold every double
 // (13 % of a 500 Hz sim's stamps are not n*1e-9 exactly), so each distinct

@@ -10,7 +10,7 @@
 // Errors: InputError "PATH: ..." naming the file (and the topic for a bad
 // value): the file cannot be created (missing or read-only folder), a write
 // fails (disk full), a stamp cannot be ROS time (not finite, <= -1 s, or
-// beyond 2^32 s), a frame's sizes disagree with its intrinsics. After a
+// >= 4294967294 s), a frame's sizes disagree with its intrinsics. After a
 // failed write the writer is broken: later writes throw the same error.
 #pragma once
 
