@@ -65,7 +65,9 @@ foreach(scenario ${AIMBOT_SCENARIOS})
     add_test(NAME scenario.${name}
       COMMAND aimbot run ${scenario} --out ${CMAKE_BINARY_DIR}/scenario_runs/${name})
   endif()
-  set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 900 LABELS scenario)
+  # The timeout guards against a hang, not speed: a loaded 2-core machine
+  # has taken 900 s for the apartment mission.
+  set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 1800 LABELS scenario)
 endforeach()
 
 # The check itself must fail on each rule's fixture (one violation each),

@@ -61,6 +61,23 @@ TEST(Cli, RealBackendDevicesAreCheckedBeforeAnythingMoves) {
   expect_one_line_error(run("run " + dir + "/goals.yaml --backend real --out " + dir + "/o", dir), {"goals.yaml", "not a scripted drive or goal harness"});
 }
 
+// `run --record` writes the robot's bag; a replay scenario plays it into the
+// robot program; `slam`, which knows no robot mounts, refuses it by name.
+TEST(Cli, ARecordedRunReplaysThroughTheRobotProgram) {
+  const std::string dir = aimbot::test::temp_dir("record");
+  aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
+  aimbot::test::write_file(dir + "/s.yaml", "world: room.sdf\nstart: {x_m: 1, y_m: 1}\nduration_s: 2\nstack: {localization: {mode: slam}}\n");
+  const Result rec = run("run " + dir + "/s.yaml --out " + dir + "/o --record --quiet", dir);
+  ASSERT_EQ(rec.status, 0) << rec.err;
+  ASSERT_TRUE(std::filesystem::is_regular_file(dir + "/o/robot.bag"));
+  aimbot::test::write_file(dir + "/replay.yaml", "backend: replay\nlog: o/robot.bag\nstack: {localization: {mode: slam}}\n");
+  const Result rep = run("run " + dir + "/replay.yaml --out " + dir + "/r --quiet", dir);
+  EXPECT_EQ(rep.status, 0) << rep.err;
+  EXPECT_EQ(aimbot::test::read_file(dir + "/o/slam_trajectory.tum"), aimbot::test::read_file(dir + "/r/slam_trajectory.tum"));
+  expect_one_line_error(run("slam " + dir + "/o/robot.bag --out " + dir + "/slam", dir), {"robot.bag", "robot recording"});
+  expect_one_line_error(run("run " + dir + "/s.yaml --out " + dir + "/o --record --resume", dir), {"s.yaml", "--resume"});
+}
+
 TEST(Cli, SlamCommandsRejectBadLogsAndRelations) {
   const std::string dir = aimbot::test::temp_dir("slam");
   expect_one_line_error(run("slam " + dir + "/none.clf --out " + dir + "/o", dir), {"none.clf"});

@@ -39,6 +39,11 @@ inline std::string write_file(const std::string& path, const std::string& text) 
 }
 
 // One static box model (visual + collision) as SDF text.
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 inline std::string sdf_box(const std::string& name, double x, double y, double z, double sx, double sy, double sz,
                            double yaw = 0.0, const std::string& extra_material = "") {
   std::ostringstream s;

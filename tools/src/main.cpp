@@ -41,8 +41,9 @@ constexpr double kMaxAngleDeg = 3600.0;
 
 const char* kUsage =
     "usage:\n"
-    "  aimbot run SCENARIO.yaml --out DIR [--seed N] [--world WORLD.sdf --start X Y YAW_DEG] [--quiet] [--resume]\n"
-    "                                       (--resume: a killed mission goes on from DIR's checkpoint)\n"
+    "  aimbot run SCENARIO.yaml --out DIR [--seed N] [--world WORLD.sdf --start X Y YAW_DEG] [--quiet] [--resume] [--record]\n"
+    "                                       (--resume: a killed mission goes on from DIR's checkpoint;\n"
+    "                                        --record: what the robot took and sent, to DIR/robot.bag)\n"
     "  aimbot run SCENARIO.yaml --backend real [--devices ROBOT.yaml] --out DIR   (the robot's own devices)\n"
     "  aimbot emulate SCENARIO.yaml --out DIR   (a real-backend scenario on the simulated robot's emulated devices)\n"
     "  aimbot sweep SCENARIO.yaml --out DIR [--seeds 1-20] [--worlds 1-5] [--jobs N]   (worlds: generator seeds)\n"
@@ -126,7 +127,7 @@ std::uint64_t parse_seed(const Args& a) {
 
 int cmd_run(int argc, char** argv) {
   const Args a = parse_args(argc, argv, 2,
-                            {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}, {"--world", 1}, {"--start", 3}, {"--resume", 0}, {"--backend", 1}, {"--devices", 1}});
+                            {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}, {"--world", 1}, {"--start", 3}, {"--resume", 0}, {"--backend", 1}, {"--devices", 1}, {"--record", 0}});
   if (a.positional.size() != 1) throw InputError("command line: run takes one SCENARIO.yaml");
   aimbot::tools::Scenario sc = aimbot::tools::load_scenario(a.positional[0]);
   // The same scenario on another backend: `--backend real --devices ROBOT.yaml`.
@@ -156,6 +157,7 @@ int cmd_run(int argc, char** argv) {
   if (a.flag("--seed")) opt.seed = parse_seed(a);
   opt.quiet = a.flag("--quiet") != nullptr;
   opt.resume = a.flag("--resume") != nullptr;
+  opt.record = a.flag("--record") != nullptr;
   const auto report = aimbot::tools::run_scenario(sc, opt);
   std::printf("scenario %s: %s\n", sc.name.c_str(), report.passed() ? "PASSED" : "FAILED");
   for (const auto& [k, v] : report.metrics) std::printf("  %-24s %.6g\n", k.c_str(), v);

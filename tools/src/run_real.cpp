@@ -1,6 +1,9 @@
 #include "run_real.hpp"
 
 #include <cstdio>
+#include <optional>
+
+#include "aimbot/hal/recorder.hpp"
 
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/stack/exploration/explorer.hpp"
@@ -36,7 +39,9 @@ eval::MetricsReport run_real(const Scenario& sc, const RunOptions& opt, const ha
   stack::robot::RobotConfig cfg = sc.robot;
   cfg.scans.folder = opt.out_dir + "/scans";
   hal::real::RealBackend& real = *h.real;
-  stack::robot::RobotProgram program(real.interfaces(), robot, cfg);
+  std::optional<hal::Recorder> recorder;
+  if (opt.record) recorder.emplace(opt.out_dir + "/robot.bag", real.interfaces());
+  stack::robot::RobotProgram program(recorder ? recorder->interfaces() : real.interfaces(), robot, cfg);
   ProgressDisplay progress(stderr, ProgressDisplay::detect(stderr, opt.quiet));
   const double t0_s = real.now();
   double shown_s = -1.0;
@@ -58,6 +63,7 @@ eval::MetricsReport run_real(const Scenario& sc, const RunOptions& opt, const ha
   progress.finish();
   if (hal::DriveBase* drive = real.interfaces().drive) drive->command({});
   program.finish();
+  if (recorder) recorder->close();  // InputError when the bag could not be written
 
   RunRecord rec;
   rec.name = sc.name;

@@ -10,6 +10,7 @@
 #include "aimbot/eval/navigation_metrics.hpp"
 #include "aimbot/eval/report.hpp"
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/recorder.hpp"
 #include "aimbot/hal/replay_backend.hpp"
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/sim/groundtruth.hpp"
@@ -49,7 +50,7 @@ void clear_previous_outputs(const std::string& dir, bool resuming) {
                            "plan.png", "navigation.png", "events.txt", "goals.csv", "exploration.txt", "collisions.csv", "mission_map.png", "coverage_over_time.png", "pose_error_over_time.png", "residual_per_scan.png", "coverage_per_room.png", "model_view_1.png", "model_view_2.png",
                            "model_view_3.png", "error_view_1.png", "error_view_2.png", "error_view_3.png", "truth_view_1.png",
                            "truth_view_2.png", "truth_view_3.png", "scans", "reconstruction", "frames", "checkpoint",
-                           "scans_after_checkpoint"}) {
+                           "scans_after_checkpoint", "robot.bag"}) {
     const std::string n = name;
     if (resuming && (n == "scans" || n == "checkpoint" || n == "scans_after_checkpoint")) continue;
     fs::remove_all(fs::path(dir) / name);
@@ -101,6 +102,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   if (opt.resume) {
     if (!sc.mission.enabled) throw InputError(sc.path + ": --resume: only a mission (a `mission:` block) resumes");
     if (!sc.obstacles.empty()) throw InputError(sc.path + ": --resume: a mission with moving obstacles cannot resume yet");
+    if (opt.record) throw InputError(sc.path + ": --resume: a recording cannot be continued (record the whole run again)");
     if (sc.backend != hal::BackendKind::kSim) throw InputError(sc.path + ": --resume: only a simulated mission resumes (its judge's checkpoint holds the world)");
     resume = load_resume(sc, config.seed, opt.out_dir);
     if (!resume)
@@ -130,7 +132,9 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::optional<hal::OccupancyGrid> saved_map;
   if (amcl || (sc.tour.enabled && cfg.localization.mode != stack::robot::LocalizationMode::kSlam)) saved_map = io::read_map(map_path);
   if (sc.mission.enabled) cfg.checkpoint_folder = checkpoint_dir(opt.out_dir);
-  stack::robot::RobotProgram program(sim.interfaces(), robot, cfg, saved_map);
+  std::optional<hal::Recorder> recorder;
+  if (opt.record) recorder.emplace(opt.out_dir + "/robot.bag", sim.interfaces());
+  stack::robot::RobotProgram program(recorder ? recorder->interfaces() : sim.interfaces(), robot, cfg, saved_map);
   if (resume) program.resume_mission(sc.mission.options, resume->robot);
   Observer observer(sim, program, amcl);
   if (resume) observer.restore(resume->judge.observer);
@@ -228,6 +232,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   }
   progress.finish();
   program.finish();
+  if (recorder) recorder->close();  // InputError when the bag could not be written
   observer.close();
 
   RunRecord rec = make_record(sc, opt, wall_start, sim.time());

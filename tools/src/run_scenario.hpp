@@ -21,6 +21,9 @@ struct RunOptions {
   // A mission killed on its tour goes on from out_dir's checkpoint
   // (mission_resume.hpp); without one it starts again.
   bool resume = false;
+  // Everything the robot program took and sent, to out_dir/robot.bag
+  // (hal/recorder.hpp); the run fails when the bag could not be written.
+  bool record = false;
 };
 
 // Writes groundtruth.tum, odometry.tum, metrics.json, report.html (+ PNG)

@@ -23,6 +23,10 @@ int slam_command(const SlamCommandOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   hal::ReplayBackend replay = hal::ReplayBackend::open(o.log_path);
   const hal::RobotInterfaces robot = replay.interfaces();
+  // A robot's own recording (hal/recorder.hpp) has wheel ticks and mounts
+  // this command does not know: the robot program replays it.
+  if (!robot.laser || !robot.odometry)
+    throw input_error(o.log_path, "", "a robot recording (no integrated odometry): replay it with `aimbot run` on a scenario with backend: replay");
   const auto t1 = std::chrono::steady_clock::now();
 
   // The benchmark logs give the laser's pose as the robot's: mount at origin.
