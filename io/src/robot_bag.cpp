@@ -189,27 +189,14 @@ class Reader {
   std::vector<bool> moving_;
 };
 
-template <class F>
-auto guarded(const std::string& path, F&& f) {
-  try {
-    return f();
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw input_error(path, "", "cannot read ROS bag: " + what);
-  }
-}
-
 }  // namespace
 
 RobotBag read_robot_bag(const std::string& path, const RobotBagTopics& topics) {
-  return guarded(path, [&] { return Reader(path, topics).read(); });
+  return guarded_bag_read(path, [&] { return Reader(path, topics).read(); });
 }
 
 bool is_robot_bag(const std::string& path, const RobotBagTopics& t) {
-  return guarded(path, [&] {
+  return guarded_bag_read(path, [&] {
     require_regular_file(path, "ROS bag");
     check_framing(path);
     rosbag::Bag bag;

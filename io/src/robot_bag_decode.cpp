@@ -28,19 +28,7 @@ hal::LaserScan decode_scan(const Where& w, const ScanMsg& m, hal::Stamp stamp) {
   if (!m.intensities.empty() && m.intensities.size() != m.ranges.size())
     w.fail(std::to_string(m.intensities.size()) + " intensities for " + std::to_string(m.ranges.size()) + " beams");
   if (!std::isfinite(m.angle_min) || !std::isfinite(m.angle_increment)) w.fail("non-finite beam angles");
-  hal::LaserScan s;
-  s.stamp = stamp;
-  s.frame_id = m.header.frame_id;
-  s.angle_min_rad = m.angle_min;
-  s.angle_max_rad = m.angle_max;
-  s.angle_increment_rad = m.angle_increment;
-  s.time_increment_s = m.time_increment;
-  s.scan_time_s = m.scan_time;
-  s.range_min_m = m.range_min;
-  s.range_max_m = m.range_max;
-  s.ranges_m.assign(m.ranges.begin(), m.ranges.end());
-  s.intensities.assign(m.intensities.begin(), m.intensities.end());
-  return s;
+  return scan_fields(m, stamp);
 }
 
 hal::ImuSample decode_imu(const Where& w, const ImuMsg& m, hal::Stamp stamp) {

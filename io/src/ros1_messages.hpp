@@ -22,6 +22,7 @@
 #include <std_msgs/Header.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -32,6 +33,7 @@
 #include <string>
 
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/types.hpp"
 
 namespace aimbot::io::detail {
 
@@ -112,6 +114,40 @@ void check_connections(const std::string& path, rosbag::View& view, const std::s
       throw input_error(path, "",
                         "topic " + topic + ": " + want_type + " definition differs (md5sum " + c->md5sum +
                             ", expected " + want_md5 + ")");
+  }
+}
+
+// A LaserScan message's fields as the HAL's, unchecked: each reader checks
+// what it must (stamps, beam counts) itself.
+inline hal::LaserScan scan_fields(const ScanMsg& m, double stamp) {
+  hal::LaserScan s;
+  s.stamp = stamp;
+  s.frame_id = m.header.frame_id;
+  s.angle_min_rad = m.angle_min;
+  s.angle_max_rad = m.angle_max;
+  s.angle_increment_rad = m.angle_increment;
+  s.time_increment_s = m.time_increment;
+  s.scan_time_s = m.scan_time;
+  s.range_min_m = m.range_min;
+  s.range_max_m = m.range_max;
+  s.ranges_m.assign(m.ranges.begin(), m.ranges.end());
+  s.intensities.assign(m.intensities.begin(), m.intensities.end());
+  return s;
+}
+
+// Runs a bag reader: rosbag::BagException, ros::Exception (stream overrun),
+// bz2/lz4 errors, std::bad_alloc from a corrupt length field all mean "not a
+// readable bag", one line naming the file.
+template <class F>
+auto guarded_bag_read(const std::string& path, F&& f) {
+  try {
+    return f();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    throw input_error(path, "", "cannot read ROS bag: " + what);
   }
 }
 

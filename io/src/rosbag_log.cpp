@@ -61,18 +61,10 @@ double yaw_of(const OdomMsg& m) {
 void add_scan(const std::string& path, const std::string& topic, std::size_t index, const ScanMsg& m, LaserLog& log) {
   if (m.ranges.empty()) throw input_error(path, where(topic, index), "scan has no beams");
   LaserLogRecord r;
+  const double stamp = m.header.stamp.toSec();
+  if (!std::isfinite(stamp) || stamp <= 0.0) throw input_error(path, where(topic, index), "bad header stamp");
+  r.scan = scan_fields(m, stamp);
   hal::LaserScan& s = r.scan;
-  s.stamp = m.header.stamp.toSec();
-  if (!std::isfinite(s.stamp) || s.stamp <= 0.0) throw input_error(path, where(topic, index), "bad header stamp");
-  s.frame_id = m.header.frame_id;
-  s.angle_min_rad = m.angle_min;
-  s.angle_max_rad = m.angle_max;
-  s.angle_increment_rad = m.angle_increment;
-  s.time_increment_s = m.time_increment;
-  s.scan_time_s = m.scan_time;
-  s.range_min_m = m.range_min;
-  s.range_max_m = m.range_max;
-  s.ranges_m.assign(m.ranges.begin(), m.ranges.end());
   for (float& v : s.ranges_m) {
     if (std::isnan(v) || v < 0.0f) {
       v = std::numeric_limits<float>::quiet_NaN();
@@ -81,7 +73,6 @@ void add_scan(const std::string& path, const std::string& topic, std::size_t ind
       v = std::numeric_limits<float>::infinity();  // the Intel bag writes 81.83 m for "no return"
     }
   }
-  s.intensities.assign(m.intensities.begin(), m.intensities.end());
   log.records.push_back(std::move(r));
 }
 
@@ -150,17 +141,7 @@ LaserLog read_bag(const std::string& path, const std::string& scan_topic, const 
 
 LaserLog read_rosbag_log(const std::string& path, const std::string& scan_topic, const std::string& odom_topic,
                          double max_odom_gap_s) {
-  try {
-    return read_bag(path, scan_topic, odom_topic, max_odom_gap_s);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    // rosbag::BagException, ros::Exception (stream overrun), bz2/lz4 errors,
-    // std::bad_alloc from a corrupt length field: all mean "not a readable bag".
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw input_error(path, "", "cannot read ROS bag: " + what);
-  }
+  return detail::guarded_bag_read(path, [&] { return read_bag(path, scan_topic, odom_topic, max_odom_gap_s); });
 }
 
 }  // namespace aimbot::io
