@@ -190,5 +190,13 @@ TEST(RealBackend, ADeviceThatDoesNotAnswerIsRefusedAtStartNamingIt) {
   fs::remove_all(dir);
 }
 
+TEST(RealDevices, TheOriginalRobotsFileLoadsWithEveryDevice) {
+  const hal::real::RealDevices d = hal::real::load_real_devices(std::string(AIMBOT_SOURCE_DIR) + "/robot/original_robot_devices.yaml");
+  EXPECT_TRUE(d.laser && d.imu && d.drive && d.pan_tilt && d.camera && d.estop);
+  EXPECT_EQ(d.laser->port, 2111);
+  EXPECT_EQ(d.drive->baud, 9600);
+  EXPECT_TRUE(fs::is_regular_file(d.urdf)) << d.urdf;
+}
+
 }  // namespace
 }  // namespace aimbot
