@@ -145,6 +145,7 @@ void RobotProgram::read_sensors() {
   }
   if (scan) {
     last_scan_s_ = scan->stamp;
+    last_scan_ = scan;
     localizer_.add_scan(*scan);
     if (log_) log_->scan(*scan);
     // The costmaps serve the robot's own driving only.

@@ -100,6 +100,8 @@ class RobotProgram : private RobotActions {
   // always current).
   hal::Stamp map_refreshed_s() const { return saved_map_ ? now() : last_map_refresh_s_; }
   hal::Twist2 last_command() const { return command_; }
+  // The newest laser scan the program took (laser frame), nullopt before the first.
+  const std::optional<hal::LaserScan>& last_scan() const { return last_scan_; }
 
  private:
   void read_sensors();
@@ -131,6 +133,7 @@ class RobotProgram : private RobotActions {
   int survey_turns_left_ = 0;
   bool survey_started_ = false;
   hal::Twist2 command_;
+  std::optional<hal::LaserScan> last_scan_;
   hal::Stamp last_scan_s_ = -1e9, next_control_s_ = 0.0, last_global_update_s_ = -1e9, last_map_refresh_s_ = -1e9;
   bool started_ = false;
   bool capture_requested_ = false, ptu_commanded_ = false;
