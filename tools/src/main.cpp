@@ -42,8 +42,10 @@ constexpr double kMaxAngleDeg = 3600.0;
 const char* kUsage =
     "usage:\n"
     "  aimbot run SCENARIO.yaml --out DIR [--seed N] [--world WORLD.sdf --start X Y YAW_DEG] [--quiet] [--resume] [--record]\n"
+    "                                       [--ros2-domain N]\n"
     "                                       (--resume: a killed mission goes on from DIR's checkpoint;\n"
-    "                                        --record: what the robot took and sent, to DIR/robot.bag)\n"
+    "                                        --record: what the robot took and sent, to DIR/robot.bag;\n"
+    "                                        --ros2-domain: scan, odom, tf, map on ROS 2 in DDS domain N)\n"
     "  aimbot run SCENARIO.yaml --backend real [--devices ROBOT.yaml] --out DIR   (the robot's own devices)\n"
     "  aimbot emulate SCENARIO.yaml --out DIR   (a real-backend scenario on the simulated robot's emulated devices)\n"
     "  aimbot sweep SCENARIO.yaml --out DIR [--seeds 1-20] [--worlds 1-5] [--jobs N]   (worlds: generator seeds)\n"
@@ -127,7 +129,7 @@ std::uint64_t parse_seed(const Args& a) {
 
 int cmd_run(int argc, char** argv) {
   const Args a = parse_args(argc, argv, 2,
-                            {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}, {"--world", 1}, {"--start", 3}, {"--resume", 0}, {"--backend", 1}, {"--devices", 1}, {"--record", 0}});
+                            {{"--out", 1}, {"--seed", 1}, {"--quiet", 0}, {"--world", 1}, {"--start", 3}, {"--resume", 0}, {"--backend", 1}, {"--devices", 1}, {"--record", 0}, {"--ros2-domain", 1}});
   if (a.positional.size() != 1) throw InputError("command line: run takes one SCENARIO.yaml");
   aimbot::tools::Scenario sc = aimbot::tools::load_scenario(a.positional[0]);
   // The same scenario on another backend: `--backend real --devices ROBOT.yaml`.
@@ -151,6 +153,12 @@ int cmd_run(int argc, char** argv) {
                 Args::bounded((*start)[2], "--start YAW_DEG", kMaxAngleDeg) * M_PI / 180.0};
   } else if (a.flag("--start")) {
     throw InputError("command line: --start goes with --world");
+  }
+  // On a ROS 2 network (ros2_link.hpp), as the scenario's `ros2:` block with enabled: true.
+  if (a.flag("--ros2-domain")) {
+    const double d = a.number("--ros2-domain", 0);
+    if (d != std::floor(d) || d < 0 || d > 232) throw InputError("command line: --ros2-domain must be a whole number from 0 to 232");
+    aimbot::tools::enable_ros2(sc, static_cast<int>(d));
   }
   aimbot::tools::RunOptions opt;
   opt.out_dir = a.need("--out");

@@ -139,11 +139,21 @@ void check_backend_fits(const Scenario& s) {
   if (s.backend == hal::BackendKind::kReplay && (s.robot_drives() || s.scripted()))
     throw input_error(path, "backend", "a log cannot be driven: replay scenarios take no drive, stops, goals or tour");
   if (!s.sim.faults.faults.empty() && s.backend != hal::BackendKind::kSim) throw input_error(path, "faults", "needs the simulator");
+  if (s.ros2.enabled && s.backend == hal::BackendKind::kReplay)
+    throw input_error(path, "ros2", "the replay backend does not start the ROS 2 bridge (sim and real do)");
   if (s.backend == hal::BackendKind::kReal) {
     if (s.scripted() || s.goals.enabled)
       throw input_error(path, "backend", "the real robot runs the robot program's own tasks (mission, scan_tour), not a scripted drive or goal harness");
     if (!s.obstacles.empty()) throw input_error(path, "obstacles", "needs the simulator");
   }
+}
+
+void enable_ros2(Scenario& s, int domain_id) {
+  if (domain_id < 0 || domain_id > 232) throw InputError("command line: --ros2-domain: " + std::to_string(domain_id) + " is not a DDS domain for ROS 2 (0 to 232)");
+  s.ros2.enabled = true;
+  s.ros2.bridge.domain_id = domain_id;
+  s.robot.drive = s.robot_drives();
+  check_backend_fits(s);
 }
 
 Scenario load_scenario(const std::string& path) {
@@ -183,6 +193,7 @@ Scenario load_scenario(const std::string& path) {
   read_tasks(y, s);
   read_faults(y, s);
   read_reconstruction(y, s);
+  if (y.has("ros2")) hal::dds::read_ros2_config(y.child("ros2"), s.ros2);
   s.robot.drive = s.robot_drives();
 
   for (const CheckedYaml& o : y.child_list("obstacles")) s.obstacles.push_back(sim::read_obstacle(o));

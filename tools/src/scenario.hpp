@@ -13,12 +13,15 @@
 //    its own estimates (navigation scenarios);
 //  - scan_tour: the robot plans its scans on its map and drives the tour;
 //  - mission: the robot explores with SLAM, then plans and drives its scans.
+// With none of these and `ros2:` enabled (ros2_goals()), the robot program
+// drives to the goals a ROS 2 tool sends on goal_pose until duration_s.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "aimbot/hal/dds/ros2_bridge_yaml.hpp"
 #include "aimbot/hal/real/real_devices.hpp"
 #include "aimbot/hal/robot_interfaces.hpp"
 #include "aimbot/hal/types.hpp"
@@ -98,10 +101,19 @@ struct Scenario {
   ReconstructionRun reconstruction;
   PlanScenarioSpec plan;
   std::vector<CriterionSpec> criteria;
+  // `ros2: {enabled, domain_id, namespace}` or --ros2-domain: the run on a
+  // ROS 2 network (ros2_link.hpp).
+  hal::dds::Ros2Config ros2;
 
   // Whether the robot program drives (else a harness or a log does).
-  bool robot_drives() const { return goals.enabled || tour.enabled || mission.enabled; }
+  bool robot_drives() const { return goals.enabled || tour.enabled || mission.enabled || ros2_goals(); }
   bool scripted() const { return !drive.waypoints_m.empty() || !scripted_stops.empty(); }
+  // ROS 2 on, no task of the scenario's own, no harness (scripted drive or
+  // captures), a backend that can drive: the robot navigates to goal_pose.
+  bool ros2_goals() const {
+    return ros2.enabled && !goals.enabled && !tour.enabled && !mission.enabled && !scripted() && capture.every_m <= 0.0 &&
+           backend != hal::BackendKind::kReplay;
+  }
 };
 
 // Paths in the file are relative to the file. Throws InputError.
@@ -112,6 +124,10 @@ Scenario load_scenario(const std::string& path);
 // simulator). Throws InputError naming the file; called again after the
 // command line changed the backend.
 void check_backend_fits(const Scenario& s);
+
+// --ros2-domain: ROS 2 on, in that DDS domain (InputError outside [0, 232]);
+// the robot program then drives when ros2_goals().
+void enable_ros2(Scenario& s, int domain_id);
 
 // The robot description used when a scenario names none.
 std::string default_robot_path();
