@@ -28,6 +28,7 @@ add_library(aimbot_tools
   src/plan_command.cpp
   src/plan_scenario.cpp
   src/register_command.cpp
+  src/ros2_link.cpp
 )
 target_include_directories(aimbot_tools PUBLIC src)
 target_compile_definitions(aimbot_tools PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -9,6 +9,7 @@
 #include "aimbot/stack/exploration/explorer.hpp"
 #include "aimbot/stack/robot/robot_program.hpp"
 #include "progress.hpp"
+#include "ros2_link.hpp"
 #include "run_outputs.hpp"
 
 namespace aimbot::tools {
@@ -44,6 +45,7 @@ eval::MetricsReport run_real(const Scenario& sc, const RunOptions& opt, const ha
   stack::robot::RobotProgram program(recorder ? recorder->interfaces() : real.interfaces(), robot, cfg);
   ProgressDisplay progress(stderr, ProgressDisplay::detect(stderr, opt.quiet));
   const double t0_s = real.now();
+  const std::unique_ptr<Ros2Link> ros2 = Ros2Link::start(sc, robot, Ros2Link::wall_offset_s(t0_s));  // monotonic clock to ROS time
   double shown_s = -1.0;
   bool done = false;
   while (true) {
@@ -52,6 +54,7 @@ eval::MetricsReport run_real(const Scenario& sc, const RunOptions& opt, const ha
     if (done || real.now() - t0_s > sc.duration_s) break;
     if (!real.advance()) break;  // SIGINT or SIGTERM
     program.tick();
+    if (ros2) ros2->tick(program, real.now());
     if (progress.shown() && real.now() - shown_s >= 0.25) {
       shown_s = real.now();
       ProgressState ps = describe_progress(program, nullptr);

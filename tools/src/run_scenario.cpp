@@ -22,6 +22,7 @@
 #include "mission_timeline.hpp"
 #include "observer.hpp"
 #include "progress.hpp"
+#include "ros2_link.hpp"
 #include "run_outputs.hpp"
 #include "run_real.hpp"
 #include "scripted_harness.hpp"
@@ -177,6 +178,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   bool kidnapped = false, done = false;
   ProgressDisplay progress(stderr, ProgressDisplay::detect(stderr, opt.quiet));
   double progress_sim_s = -1.0;
+  const std::unique_ptr<Ros2Link> ros2 = Ros2Link::start(sc, robot);  // simulated time as it is
 
   while (sim.time() < sc.duration_s) {
     if (progress.shown() && sim.time() - progress_sim_s >= 0.1) {
@@ -211,6 +213,7 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     if (done) break;
     backend.backend->advance();
     program.tick();
+    if (ros2) ros2->tick(program, sim.time());
     observer.observe();
     if (timeline) timeline->observe(program, sim.time());
     if (program.checkpoint_sequence() != judged_checkpoint) {
