@@ -8,6 +8,11 @@
 //                                  before this process started, arrive
 //   dds_peer bad_commands DOMAIN  send a valid then a NaN cmd_vel; a valid,
 //                                  a non-finite and a wrong-frame goal_pose
+//   dds_peer robot DOMAIN         `aimbot run --ros2-domain` (tools/src/ros2_link.hpp):
+//                                  its scan, odom, tf, tf_static and map in the
+//                                  robot's frames; once the map came, a cmd_vel
+//                                  and a goal_pose 1 m ahead (map frame), then
+//                                  the odometry must show the robot drove there
 // Prints one line per discovered endpoint and per failure; exit status 0 when
 // every check passed, 1 on a failed check, 2 when something never arrived
 // within 20 s (a failure guard, not a pass criterion).
@@ -149,10 +154,11 @@ geometry_msgs_msg_dds__PoseStamped_ goal(double x, const char* frame) {
 int run_receive(t::Failures& failures, std::map<std::string, bool>& done, dds_time_t deadline);
 int run_late(t::Failures& failures, std::map<std::string, bool>& done, dds_time_t deadline);
 int run_bad_commands(t::Failures& failures, std::map<std::string, bool>& done, dds_time_t deadline);
+int run_robot(t::Failures& failures, std::map<std::string, bool>& done, dds_time_t deadline);
 
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::fprintf(stderr, "usage: dds_peer receive|late|bad_commands DOMAIN\n");
+    std::fprintf(stderr, "usage: dds_peer receive|late|bad_commands|robot DOMAIN\n");
     return 1;
   }
   const std::string mode = argv[1];
@@ -163,9 +169,11 @@ int main(int argc, char** argv) {
   }
   t::Failures failures;
   std::map<std::string, bool> done;
-  const dds_time_t deadline = dds_time() + DDS_SECS(20);
+  // The robot mode waits for a whole simulated run (a failure guard only).
+  const dds_time_t deadline = dds_time() + (mode == "robot" ? DDS_SECS(60) : DDS_SECS(20));
   const int rc = mode == "receive" ? run_receive(failures, done, deadline)
                  : mode == "late"  ? run_late(failures, done, deadline)
+                 : mode == "robot" ? run_robot(failures, done, deadline)
                                    : run_bad_commands(failures, done, deadline);
   for (const auto& [what, ok] : done)
     if (!ok) std::printf("MISSING %s\n", what.c_str());
@@ -286,4 +294,89 @@ int run_bad_commands(t::Failures& f, std::map<std::string, bool>& done, dds_time
   if (dds_wait_for_acks(cmd_vel, DDS_SECS(5)) != 0 || dds_wait_for_acks(goal_pose, DDS_SECS(5)) != 0)
     f.push_back("commands not acknowledged by the bridge");
   return 0;
+}
+
+namespace {
+
+bool frame_is(const char* frame, const char* want) { return frame && std::strcmp(frame, want) == 0; }
+
+const geometry_msgs_msg_dds__TransformStamped_* find_transform(const tf2_msgs_msg_dds__TFMessage_& m, const char* parent,
+                                                                const char* child) {
+  for (std::uint32_t i = 0; i < m.transforms._length; ++i) {
+    const auto& tr = m.transforms._buffer[i];
+    if (frame_is(tr.header.frame_id, parent) && frame_is(tr.child_frame_id, child)) return &tr;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+int run_robot(t::Failures& f, std::map<std::string, bool>& done, dds_time_t deadline) {
+  const dds_entity_t scan = endpoint(&sensor_msgs_msg_dds__LaserScan__desc, "rt/scan", false, false, 5, false);
+  const dds_entity_t odom = endpoint(&nav_msgs_msg_dds__Odometry__desc, "rt/odom", true, false, 10, false);
+  const dds_entity_t tf = endpoint(&tf2_msgs_msg_dds__TFMessage__desc, "rt/tf", true, false, 100, false);
+  const dds_entity_t tf_static = endpoint(&tf2_msgs_msg_dds__TFMessage__desc, "rt/tf_static", true, true, 1, false);
+  const dds_entity_t map = endpoint(&nav_msgs_msg_dds__OccupancyGrid__desc, "rt/map", true, true, 1, false);
+  const dds_entity_t cmd_vel = endpoint(&geometry_msgs_msg_dds__Twist__desc, "rt/cmd_vel", true, false, 10, true);
+  const dds_entity_t goal_pose = endpoint(&geometry_msgs_msg_dds__PoseStamped__desc, "rt/goal_pose", true, false, 10, true);
+  for (const char* what : {"scan", "odom", "tf", "tf_static", "map", "sent cmd_vel", "sent goal_pose", "drove to the goal"}) done[what] = false;
+  constexpr double kGoalAheadM = 1.0;
+  double odom_x_m = 0.0;
+  const auto expect = [&](bool ok, const std::string& what) {
+    if (!ok) f.push_back(what);
+  };
+  const int rc = poll(done, deadline, [&] {
+    take_one(scan, [&](const void* s) {
+      const auto& m = *static_cast<const sensor_msgs_msg_dds__LaserScan_*>(s);
+      if (done["scan"]) return;
+      expect(frame_is(m.header.frame_id, "laser"), "scan frame_id");
+      expect(m.ranges._length > 100 && m.angle_increment > 0.0f && m.range_max > m.range_min, "scan geometry");
+      std::printf("scan: %u ranges at t = %d.%09u\n", m.ranges._length, m.header.stamp.sec, m.header.stamp.nanosec);
+      done["scan"] = true;
+    });
+    take_one(odom, [&](const void* s) {
+      const auto& m = *static_cast<const nav_msgs_msg_dds__Odometry_*>(s);
+      expect(frame_is(m.header.frame_id, "odom") && frame_is(m.child_frame_id, "base_footprint"), "odom frames");
+      odom_x_m = m.pose.pose.position.x;
+      done["odom"] = true;
+      if (done["sent goal_pose"] && odom_x_m > 0.5 * kGoalAheadM && !done["drove to the goal"]) {
+        std::printf("odom: x %.3f m after the goal\n", odom_x_m);
+        done["drove to the goal"] = true;
+      }
+    });
+    take_one(tf, [&](const void* s) {
+      const auto& m = *static_cast<const tf2_msgs_msg_dds__TFMessage_*>(s);
+      if (done["tf"]) return;
+      expect(find_transform(m, "map", "odom") && find_transform(m, "odom", "base_footprint"), "tf: map -> odom and odom -> base_footprint");
+      done["tf"] = true;
+    });
+    take_one(tf_static, [&](const void* s) {
+      const auto* laser = find_transform(*static_cast<const tf2_msgs_msg_dds__TFMessage_*>(s), "base_footprint", "laser");
+      expect(laser && laser->transform.translation.z > 0.0, "tf_static: base_footprint -> laser above the floor");
+      done["tf_static"] = true;
+    });
+    take_one(map, [&](const void* s) {
+      const auto& m = *static_cast<const nav_msgs_msg_dds__OccupancyGrid_*>(s);
+      if (done["map"]) return;
+      expect(frame_is(m.header.frame_id, "map"), "map frame_id");
+      expect(m.info.width > 0 && m.info.height > 0 && m.data._length == m.info.width * m.info.height && m.info.resolution > 0.0f,
+             "map size");
+      std::printf("map: %u x %u cells of %.3f m\n", m.info.width, m.info.height, static_cast<double>(m.info.resolution));
+      done["map"] = true;
+    });
+    // Commands once the robot has a map to plan in.
+    if (done["map"] && !done["sent cmd_vel"] && matched(cmd_vel)) {
+      const geometry_msgs_msg_dds__Twist_ m{{t::kCmdVel.linear_mps, 0, 0}, {0, 0, t::kCmdVel.angular_radps}};
+      done["sent cmd_vel"] = dds_write(cmd_vel, &m) == DDS_RETCODE_OK;
+    }
+    if (done["map"] && !done["sent goal_pose"] && matched(goal_pose)) {
+      geometry_msgs_msg_dds__PoseStamped_ g{};
+      g.header.frame_id = const_cast<char*>("map");
+      g.pose.position = {kGoalAheadM, 0.0, 0.0};
+      g.pose.orientation = {0.0, 0.0, 0.0, 1.0};
+      done["sent goal_pose"] = dds_write(goal_pose, &g) == DDS_RETCODE_OK;
+    }
+  });
+  std::printf("last odom x %.3f m\n", odom_x_m);
+  return rc;
 }

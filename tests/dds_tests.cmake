@@ -11,3 +11,6 @@ aimbot_test(test_dds test_dds.cpp test_ros2_convert.cpp PROPERTIES LABELS dds TI
 target_link_libraries(test_dds PRIVATE aimbot_hal_dds)
 target_compile_definitions(test_dds PRIVATE DDS_PEER_EXE="$<TARGET_FILE:dds_peer>")
 add_dependencies(test_dds dds_peer)
+# DdsRun: `aimbot run --ros2-domain` against the peer.
+target_compile_definitions(test_dds PRIVATE AIMBOT_EXE="$<TARGET_FILE:aimbot>")
+add_dependencies(test_dds aimbot)

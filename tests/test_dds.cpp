@@ -21,7 +21,9 @@
 
 #include "aimbot/hal/dds/ros2_bridge.hpp"
 #include "aimbot/hal/error.hpp"
+#include "cli_util.hpp"
 #include "dds_expected.hpp"
+#include "test_util.hpp"
 
 extern char** environ;
 
@@ -216,6 +218,52 @@ TEST_F(Ros2BridgeTest, MalformedInputIsALogicErrorNotAWrite) {
   EXPECT_THROW(bridge->publish_odometry(std::numeric_limits<double>::quiet_NaN(), {}, {}), LogicError);
   const std::vector<Rgb8> one_colour = {Rgb8(1, 2, 3)};
   EXPECT_THROW(bridge->publish_cloud(t::kStamp_s, t::cloud_points(), one_colour), LogicError);
+}
+
+}  // namespace
+}  // namespace aimbot::hal::dds
+
+namespace aimbot::hal::dds {
+namespace {
+
+// `aimbot run --ros2-domain` (tools/src/ros2_link.hpp) against dds_peer's
+// robot mode: a simulated SLAM run in a closed room with no task of its own,
+// so the peer's goal_pose drives it.
+class DdsRun : public Ros2BridgeTest {};
+
+TEST_F(DdsRun, AimbotRunPublishesTheRobotAndDrivesToAGoalPose) {
+  const std::string dir = aimbot::test::temp_dir("run");
+  aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
+  aimbot::test::write_file(dir + "/ros2.yaml",
+                           "world: room.sdf\nstart: {x_m: 2, y_m: 2}\nduration_s: 40\nsensors: {camera: {enabled: false}}\n"
+                           "stack: {localization: {mode: slam}}\n");
+  Peer peer("robot", 174);
+  ASSERT_TRUE(peer.spawned());
+  const aimbot::test::CliRun r = aimbot::test::run_cli("run " + dir + "/ros2.yaml --quiet --ros2-domain 174 --out " + dir + "/o", dir);
+  run_until_exit(peer, [] {});
+  const std::string out = peer.output();
+  EXPECT_EQ(peer.exit_code(), 0) << out << "\naimbot:\n" << r.err;
+  EXPECT_NE(r.err.find("ros2: goal_pose x 1.000 m, y 0.000 m, yaw 0.0 deg: navigating"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cmd_vel received: not applied"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 goal_pose (1 applied)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("0 DDS write failures"), std::string::npos) << r.err;
+}
+
+TEST_F(DdsRun, BadRos2KeyOrDomainIsOneLineExitTwo) {
+  const std::string dir = aimbot::test::temp_dir("bad");
+  aimbot::test::write_file(dir + "/room.sdf", aimbot::test::sdf_world(aimbot::test::room_models()));
+  const std::string base = "world: room.sdf\nstart: {x_m: 2, y_m: 2}\nduration_s: 1\n";
+  aimbot::test::write_file(dir + "/typo.yaml", base + "ros2: {enabld: true}\n");
+  aimbot::test::expect_one_line_error(aimbot::test::run_cli("run " + dir + "/typo.yaml --out " + dir + "/o", dir),
+                                      {"typo.yaml", "ros2.enabld", "unknown key"});
+  aimbot::test::write_file(dir + "/domain.yaml", base + "ros2: {enabled: true, domain_id: 233}\n");
+  aimbot::test::expect_one_line_error(aimbot::test::run_cli("run " + dir + "/domain.yaml --out " + dir + "/o", dir),
+                                      {"domain.yaml", "ros2.domain_id"});
+  aimbot::test::write_file(dir + "/ok.yaml", base);
+  aimbot::test::expect_one_line_error(aimbot::test::run_cli("run " + dir + "/ok.yaml --ros2-domain 300 --out " + dir + "/o", dir),
+                                      {"--ros2-domain"});
+  aimbot::test::expect_one_line_error(aimbot::test::run_cli("run " + dir + "/ok.yaml --ros2-domain x --out " + dir + "/o", dir),
+                                      {"--ros2-domain", "not a number"});
 }
 
 }  // namespace
