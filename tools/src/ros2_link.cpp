@@ -101,7 +101,7 @@ void Ros2Link::take_commands(stack::robot::RobotProgram& program) {
   }
   if (bridge_->take_cmd_vel()) {
     if (counts_.cmd_vel_received++ == 0)
-      std::fprintf(stderr, "ros2: cmd_vel received: not applied (the robot program or the run's harness commands the base)\n");
+      std::fprintf(stderr, "ros2: cmd_vel received: not applied (the robot program or a scripted harness commands the base)\n");
   }
 }
 

@@ -21,9 +21,9 @@
 //    task of the scenario's own) the program's navigation goal, yaw included,
 //    replacing the previous one; otherwise counted and ignored, so a remote
 //    tool never fights the scenario's task;
-//  - rt/cmd_vel: counted, never applied (when the program drives, its
-//    controller commands the base every control period; without a task the
-//    simulated run's harness holds the base still).
+//  - rt/cmd_vel: counted, never applied: whoever drives in the run (the
+//    robot program's controller every control period, or a scripted
+//    harness every step) would overwrite it at once.
 // Each goal and the first cmd_vel are one line on stderr; the destructor
 // prints the counts. Not thread safe (the run loop's thread).
 #pragma once
