@@ -32,6 +32,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+constexpr double kSimPlannerHangGuardS = 60.0;
 
 RunRecord make_record(const Scenario& sc, const RunOptions& opt, Clock::time_point wall_start, double sim_time_s) {
   RunRecord rec;
@@ -127,6 +128,11 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
   stack::robot::RobotConfig cfg = sc.robot;
   cfg.scans.folder = opt.out_dir + "/scans";
   cfg.scans.epoch_unix_s = kScenarioEpochUnixS;
+  // Simulated time stands still while the program plans, so the planner's
+  // wall-time cap (the real robot's guard against a long stall) would only
+  // make a simulated run depend on how busy the machine is: here it guards
+  // against a hang only. Its iteration budget bounds the search either way.
+  cfg.navigation.planner.wall_time_cap_s = std::max(cfg.navigation.planner.wall_time_cap_s, kSimPlannerHangGuardS);
   const bool amcl = cfg.localization.mode == stack::robot::LocalizationMode::kAmcl;
   // The user tells the robot where it starts (RViz's "2D pose estimate").
   if (amcl && !sc.robot_initial_pose_given) cfg.localization.initial_pose = sc.start;
