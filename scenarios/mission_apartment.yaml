@@ -29,8 +29,8 @@ criteria:
   - {metric: ate_rmse_m, op: "<=", threshold: 0.03}
   - {metric: collisions, op: "==", threshold: 0}
   # Below the issue's goals here, so floors at the measured level (README):
-  # model RMS 10.9 mm (goal 10), completeness of all scannable wall surface
-  # 0.873 (goal 0.95), exploration path 1.41x the perfect-mapping
+  # model RMS 11.0 mm (goal 10), completeness of all scannable wall surface
+  # 0.862 (goal 0.95), exploration path 1.41x the perfect-mapping
   # explorer's (goal 1.3).
   - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.012}
   - {metric: recon_completeness, op: ">=", threshold: 0.86}
