@@ -4,6 +4,7 @@ add_library(aimbot_tools
   src/run_scenario.cpp
   src/run_real.cpp
   src/emulate_command.cpp
+  src/child_process.cpp
   src/backend_factory.cpp
   src/frame_io.cpp
   src/commands.cpp

@@ -2,7 +2,6 @@
 
 #include <signal.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -16,9 +15,11 @@
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/io/map_io.hpp"
+#include "aimbot/hal/real/real_backend.hpp"
 #include "aimbot/io/tum.hpp"
 #include "aimbot/sim/devices/emulated_devices.hpp"
 #include "aimbot/sim/groundtruth.hpp"
+#include "child_process.hpp"
 #include "mission_timeline.hpp"
 #include "scenario.hpp"
 
@@ -27,25 +28,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double monotonic_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
 // The robot program, as it would run on the robot: another process, the
 // same binary, the real backend. Its output goes to `log_path`.
 pid_t start_robot(const std::string& scenario, const std::string& devices, const std::string& out, const std::string& log_path) {
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
-  const pid_t pid = ::fork();
-  if (pid < 0) throw InputError("emulate: cannot start the robot process");
-  if (pid == 0) {
-    const int fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, 1);
-      ::dup2(fd, 2);
-    }
-    ::execl(exe.c_str(), exe.c_str(), "run", scenario.c_str(), "--backend", "real", "--devices", devices.c_str(), "--out", out.c_str(), "--quiet",
-            static_cast<char*>(nullptr));
-    ::_exit(127);
+  try {
+    return spawn_logged({exe, "run", scenario, "--backend", "real", "--devices", devices, "--out", out, "--quiet"}, log_path, "emulate");
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
   }
-  return pid;
 }
 
 // The robot's exit status once it ended, else -1.
@@ -76,11 +67,11 @@ struct Truth {
 // Steps the world to the wall clock behind the device emulators until the
 // robot process ends (or overstays duration_s by a minute).
 int run_world(sim::Simulator& sim, sim::devices::EmulatedDevices& dev, pid_t robot, double duration_s, Truth& truth, bool quiet) {
-  const double t0_s = monotonic_s();
+  const double t0_s = hal::real::monotonic_s();
   double next_truth_s = 0.0, next_servo_s = 0.0, next_note_s = 30.0;
   for (;;) {
     if (const int s = poll_exit(robot); s >= 0) return s;
-    const double target_s = monotonic_s() - t0_s;
+    const double target_s = hal::real::monotonic_s() - t0_s;
     if (target_s > duration_s + 60.0) {
       std::fprintf(stderr, "emulate: the robot overstayed its %.0f s: stopped\n", duration_s);
       return stop_robot(robot);
@@ -115,7 +106,8 @@ namespace {
 // The robot's outputs against the truth. A missing output is a failure the
 // criteria show, never a crash: the robot may have died.
 eval::MetricsReport judge(const Scenario& sc, const sim::Simulator& sim, const hal::RobotDescription& robot, const Truth& truth,
-                          int robot_status, const std::string& robot_out, std::vector<std::string>& images) {
+                          int robot_status, const std::string& out_dir, std::vector<std::string>& images) {
+  const std::string robot_out = out_dir + "/robot";
   eval::MetricsReport r;
   r.scenario = sc.name;
   r.set("robot_exit_status", robot_status);
@@ -145,7 +137,7 @@ eval::MetricsReport judge(const Scenario& sc, const sim::Simulator& sim, const h
   const hal::OccupancyGrid truth_grid = sim::occupancy_slice(sim.scene(), robot.T_footprint_laser().translation().z(), 0.05);
   r.set("explored_fraction", eval::explored_fraction(reachable_free_area(sim, robot, sc.start), map, T_world_map));
   r.set("map_iou", eval::map_iou(truth_grid, map, T_world_map));
-  eval::render_map_png(map, {{"SLAM trajectory (map frame)", est, {30, 60, 220}}}, fs::path(robot_out).parent_path().string() + "/slam_map.png");
+  eval::render_map_png(map, {{"SLAM trajectory (map frame)", est, {30, 60, 220}}}, out_dir + "/slam_map.png");
   images.push_back("slam_map.png");
   return r;
 }
@@ -183,7 +175,7 @@ int emulate_command(const std::string& scenario_path, const std::string& out_dir
   dev.reset();
   io::write_tum(out_dir + "/groundtruth.tum", truth.T_world_base);
   std::vector<std::string> images;
-  eval::MetricsReport r = judge(sc, sim, robot, truth, status, robot_out, images);
+  eval::MetricsReport r = judge(sc, sim, robot, truth, status, out_dir, images);
   for (const CriterionSpec& c : sc.criteria) r.criteria.push_back({c.metric, c.op, c.threshold, 0.0, false});
   eval::evaluate_criteria(r, sc.path);
   eval::write_metrics_json(r, out_dir + "/metrics.json", images);

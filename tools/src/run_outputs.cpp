@@ -189,6 +189,11 @@ eval::MetricsReport score_replay(RunRecord& rec, const stack::robot::RobotProgra
   r.set("log_span_s", rec.sim_time_s);
   r.set("run_wall_s", rec.wall_s);
   r.set("replay_dropped_out_of_order", static_cast<double>(dropped_records));
+  score_own_slam(rec, program, r);
+  return r;
+}
+
+void score_own_slam(RunRecord& rec, const stack::robot::RobotProgram& program, eval::MetricsReport& r) {
   if (const stack::MappingPipeline* p = program.localizer().pipeline(); p && program.localizer().mode() == LocalizationMode::kSlam) {
     const auto est = p->slam().trajectory();
     io::write_tum(rec.out_dir + "/slam_trajectory.tum", est);
@@ -201,7 +206,6 @@ eval::MetricsReport score_replay(RunRecord& rec, const stack::robot::RobotProgra
     r.set("slam_loop_closures", static_cast<double>(p->slam().stats().loop_closures));
     r.set("slam_path_length_m", eval::path_length_m(est));
   }
-  return r;
 }
 
 eval::MetricsReport finish_report(const Scenario& sc, const RunRecord& rec, eval::MetricsReport r) {

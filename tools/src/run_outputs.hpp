@@ -36,6 +36,10 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
 
 eval::MetricsReport score_replay(RunRecord& rec, const stack::robot::RobotProgram& program, std::size_t dropped_records);
 
+// What the robot's own SLAM made, without truth: slam_trajectory.tum,
+// slam_map.* and its counts (replay and real runs).
+void score_own_slam(RunRecord& rec, const stack::robot::RobotProgram& program, eval::MetricsReport& r);
+
 // Criteria, metrics.json and report.html.
 eval::MetricsReport finish_report(const Scenario& sc, const RunRecord& rec, eval::MetricsReport report);
 

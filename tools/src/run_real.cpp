@@ -74,9 +74,10 @@ eval::MetricsReport run_real(const Scenario& sc, const RunOptions& opt, const ha
   rec.sim_time_s = real.now() - t0_s;
   rec.wall_s = std::chrono::duration<double>(WallClock::now() - wall_start).count();
   rec.task_completed = done;
-  eval::MetricsReport report = score_replay(rec, program, 0);
-  // A log's figures: not this run's.
-  std::erase_if(report.metrics, [](const auto& m) { return m.first == "log_span_s" || m.first == "replay_dropped_out_of_order"; });
+  eval::MetricsReport report;
+  report.scenario = rec.name;
+  report.set("run_wall_s", rec.wall_s);
+  score_own_slam(rec, program, report);
   report.set("mission_time_s", rec.sim_time_s);
   report.set("stopped_by_signal", stop_requested() ? 1.0 : 0.0);
   std::string summary;

@@ -19,6 +19,7 @@
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/hal/error.hpp"
 #include "aimbot/sim/world_generator.hpp"
+#include "child_process.hpp"
 #include "scenario.hpp"
 
 extern char** environ;
@@ -54,20 +55,7 @@ struct Job {
 };
 
 // The child writes its standard output and error to the run's log.
-pid_t spawn(const Job& job) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, job.run.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<char*> argv;
-  for (const auto& a : job.args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int err = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) throw std::runtime_error("sweep: cannot start " + job.args[0] + ": " + std::strerror(err));
-  return pid;
-}
+pid_t spawn(const Job& job) { return spawn_logged(job.args, job.run.log, "sweep"); }
 
 std::vector<Job> make_jobs(const SweepOptions& o) {
   std::vector<Job> jobs;

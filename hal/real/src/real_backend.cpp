@@ -10,14 +10,14 @@
 namespace aimbot::hal::real {
 namespace {
 
-double monotonic_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
 std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
   return s;
 }
 
 }  // namespace
+
+double monotonic_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 RealBackend::RealBackend(const RealDevices& devices, const RobotDescription& robot, const std::atomic<bool>* stop_requested)
     : devices_(devices), stop_requested_(stop_requested) {

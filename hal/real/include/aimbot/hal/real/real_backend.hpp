@@ -31,6 +31,9 @@
 
 namespace aimbot::hal::real {
 
+// The machine's monotonic clock in seconds (the real backend's time).
+double monotonic_s();
+
 class RealBackend : public Backend, public Clock {
  public:
   // `stop_requested` (may be null) ends the run at the next advance(): the
