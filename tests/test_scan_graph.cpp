@@ -138,6 +138,29 @@ TEST(ProbabilityGridBounds, AScanFarAwayOrNotFiniteIsRefusedNotInserted) {
   EXPECT_TRUE(grid.insert({0, 0}, {{2, 2}}));
 }
 
+// A beam that returned nothing clears free space only up to a wall the grid
+// already holds: spurious no-returns (the LMS100 gives them on dark or
+// glancing surfaces) used to clear streaks of free space behind every wall
+// near the robot, which the explorer then chased as frontiers.
+TEST(ProbabilityGridNoReturn, ClearsUpToAKnownWallNotThroughIt) {
+  ProbabilityGrid grid(0.05);
+  // A wall at x = 2 m seen from the origin, three scans.
+  std::vector<Eigen::Vector2d> wall;
+  for (double y = -0.5; y <= 0.5; y += 0.02) wall.emplace_back(2.0, y);
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(grid.insert({0, 0}, wall));
+  // Many no-return beams straight through it, 5 m long.
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(grid.insert({0, 0}, {}, {{5.0, 0.01}, {5.0, -0.21}}));
+  const Eigen::Vector2i wall_cell = grid.cell_of({2.0, 0.01}), behind = grid.cell_of({3.0, 0.01}), before = grid.cell_of({1.0, 0.01});
+  EXPECT_GT(grid.log_odds(wall_cell.x(), wall_cell.y()), 0.0f) << "the wall is kept";
+  EXPECT_FALSE(grid.observed(behind.x(), behind.y())) << "nothing is cleared behind it";
+  EXPECT_LT(grid.log_odds(before.x(), before.y()), -1.0f) << "the ray still clears in front of it";
+  // With no wall in the way the same beams clear their whole length.
+  ProbabilityGrid open(0.05);
+  for (int k = 0; k < 5; ++k) ASSERT_TRUE(open.insert({0, 0}, {}, {{5.0, 0.01}}));
+  const Eigen::Vector2i far = open.cell_of({4.5, 0.01});
+  EXPECT_LT(open.log_odds(far.x(), far.y()), -0.5f);
+}
+
 TEST(ScanGraph, InvalidScansAreCountedNotFatal) {
   Rig rig(cluttered_room());
   std::vector<hal::LaserScan> scans;

@@ -111,7 +111,11 @@ bool ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Ei
     }
   }
   // Misses along each ray by a DDA walk (Amanatides & Woo), excluding the end cell.
-  auto trace = [&](const Eigen::Vector2d& end) {
+  // A beam with no return says nothing beyond a wall the grid already
+  // holds (a dropout there is the sensor's, not a hole in the wall), so its
+  // ray stops at the first cell more likely occupied than free; otherwise
+  // spurious no-returns clear free space behind every wall near the robot.
+  auto trace = [&](const Eigen::Vector2d& end, bool stop_at_occupied) {
     const Eigen::Vector2d a = origin / resolution_m_, b = end / resolution_m_;
     Eigen::Vector2i c(static_cast<int>(std::floor(a.x())), static_cast<int>(std::floor(a.y())));
     const Eigen::Vector2i goal(static_cast<int>(std::floor(b.x())), static_cast<int>(std::floor(b.y())));
@@ -124,15 +128,16 @@ bool ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Ei
     // wall itself at grazing incidence.
     const int max_steps = std::abs(goal.x() - c.x()) + std::abs(goal.y() - c.y()) - 1;
     for (int s = 0; s < max_steps && c != goal; ++s) {
+      if (stop_at_occupied && log_odds_[index(c.x(), c.y())] > 0.0f) return false;
       add(c.x(), c.y(), update_.miss_log_odds);
       if (tx < ty) { tx += inv_x; c.x() += sx; } else { ty += inv_y; c.y() += sy; }
     }
+    return true;
   };
-  for (const auto& p : hits) trace(p);
+  for (const auto& p : hits) trace(p, false);
   for (const auto& p : no_return_ends) {
-    trace(p);
     const Eigen::Vector2i c = cell_of(p);
-    add(c.x(), c.y(), update_.miss_log_odds);
+    if (trace(p, true) && log_odds_[index(c.x(), c.y())] <= 0.0f) add(c.x(), c.y(), update_.miss_log_odds);
   }
   return true;
 }

@@ -28,7 +28,8 @@ class ProbabilityGrid {
 
   // One scan: the cells on each ray from origin to endpoint get a miss, the
   // endpoint's cell a hit. `no_return_ends` are ends of beams that returned
-  // nothing (cleared, not marked hit). All points in the grid's frame.
+  // nothing: cleared, not marked hit, and only up to the first cell the grid
+  // already believes occupied. All points in the grid's frame.
   // A scan that would grow the grid past kMaxCells, or with a point not
   // finite or beyond kMaxCoordinateM, is not inserted (false): a pose gone
   // wild must not take the memory or overflow the cell index.
