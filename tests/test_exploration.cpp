@@ -1,6 +1,7 @@
 // Frontier exploration (issue 12): frontiers and path distances on small
 // synthetic costmaps, and the explorer's choices, blacklist and stop reasons
 // driven through its input alone.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -42,6 +43,35 @@ TEST(Frontiers, TheBorderToUnknownIsOneFrontierAndSpecksAreDropped) {
   EXPECT_NEAR(f[0].length_m, 58 * 0.05, 1e-9);
   // Without the length filter the speck is a frontier too (its 4 neighbours).
   EXPECT_EQ(find_frontiers(known, 0.0).size(), 2u);
+}
+
+// The unseen inside of a wall (its two faces mapped, nothing between) is
+// unknown for ever: with the width filter it is no frontier, while a gap of
+// unknown as wide as a doorway still is.
+TEST(Frontiers, TheInsideOfAWallIsNoFrontierButAnUnseenDoorwayIs) {
+  Costmap known = corridor(4.0);
+  // A wall across at x = 2: faces at columns 39 and 43, three unseen cells between.
+  for (int row = 1; row < 59; ++row) {
+    known.at(39, row) = known.at(43, row) = kLethalObstacle;
+    for (int col = 40; col <= 42; ++col) known.at(col, row) = kNoInformation;
+  }
+  // Where the faces were seen at a glancing angle, free cells touch the inside.
+  known.at(39, 20) = known.at(39, 21) = known.at(39, 22) = known.at(39, 23) = known.at(39, 24) = known.at(39, 25) = kFreeSpace;
+  EXPECT_FALSE(find_frontiers(known, 0.25, 0.0).empty()) << "without the filter the sliver is a frontier";
+  EXPECT_TRUE(find_frontiers(known, 0.25, 0.4).empty());
+  // An unseen doorway, 0.8 m of unknown across the wall and beyond it.
+  for (int row = 30; row < 46; ++row)
+    for (int col = 39; col < 60; ++col) known.at(col, row) = kNoInformation;
+  const std::vector<Frontier> f = find_frontiers(known, 0.25, 0.4);
+  const bool west_of_the_door = std::any_of(f.begin(), f.end(), [](const Frontier& x) {
+    return x.centroid_m.x() < 1.95 && std::abs(x.centroid_m.y() - 1.9) < 0.15;
+  });
+  EXPECT_TRUE(west_of_the_door);
+  // Unknown only two cells wide along the grid's edge is wide: beyond the
+  // edge nothing was seen.
+  Costmap edge = corridor(4.0);
+  for (int row = 1; row < 59; ++row) edge.at(0, row) = edge.at(1, row) = kNoInformation;
+  EXPECT_EQ(find_frontiers(edge, 0.25, 0.4).size(), 1u);
 }
 
 TEST(Frontiers, PathDistancesStopAtWallsAndLeaveAnInscribedStart) {

@@ -4,6 +4,7 @@ namespace aimbot::stack::exploration {
 
 void read_exploration_options(const io::CheckedYaml& y, ExplorationOptions& o) {
   o.min_frontier_length_m = y.number("min_frontier_length_m", o.min_frontier_length_m, 0.0, 100.0);
+  o.min_unknown_width_m = y.number("min_unknown_width_m", o.min_unknown_width_m, 0.0, 10.0);
   o.gain_per_m = y.number("gain_per_m", o.gain_per_m, 0.0, 100.0);
   o.gain_cap_m = y.number("gain_cap_m", o.gain_cap_m, 0.0, 1000.0);
   o.approach_m = y.number("approach_m", o.approach_m, 0.0, 5.0);

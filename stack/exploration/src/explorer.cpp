@@ -77,7 +77,7 @@ ExplorerStep Explorer::step(const ExplorerInput& in) {
 void Explorer::evaluate(const ExplorerInput& in, ExplorerStep& out) {
   last_eval_s_ = in.now;
   const costmap::GridFrame& f = in.known->frame();
-  const std::vector<Frontier> frontiers = find_frontiers(*in.known, options_.min_frontier_length_m);
+  const std::vector<Frontier> frontiers = find_frontiers(*in.known, options_.min_frontier_length_m, options_.min_unknown_width_m);
   frontiers_seen_ = static_cast<int>(frontiers.size());
   const auto centre = [&](std::uint32_t i) { return centre_of_index(f, i); };
   if (reached_ && in.map_stamp > drive_ended_s_) {

@@ -37,6 +37,7 @@ namespace aimbot::stack::exploration {
 
 struct ExplorationOptions {
   double min_frontier_length_m = 0.25;
+  double min_unknown_width_m = 0.4;  // narrower unknown (a wall's inside) is no frontier
   double gain_per_m = 1.0;
   double gain_cap_m = 3.0;
   double approach_m = 0.3;           // a goal may stand this far from its frontier cell

@@ -36,7 +36,18 @@ struct Frontier {
 // Free cells with a 4-neighbour of no information, grouped by
 // 8-connectivity; groups shorter than min_length_m are dropped (a single
 // unknown cell in a seen room is no place to go).
-std::vector<Frontier> find_frontiers(const costmap::Costmap& known, double min_length_m);
+//
+// Only unknown space at least min_unknown_width_m wide counts (a
+// morphological opening of the unknown cells by a disc of that diameter):
+// the unseen inside of a wall or a pillar, a sliver between a wall's two
+// faces, is unknown for ever and no place to explore, while a room, a
+// corridor or a doorway not yet seen is wider. Cells beyond the grid's edge
+// are unknown and count as wide.
+std::vector<Frontier> find_frontiers(const costmap::Costmap& known, double min_length_m, double min_unknown_width_m = 0.0);
+
+// The unknown cells of `known` that lie in unknown space at least
+// min_unknown_width_m wide (1), the others 0; every unknown cell at 0 m.
+std::vector<std::uint8_t> wide_unknown(const costmap::Costmap& known, double min_unknown_width_m);
 
 // Path length (m) from `start_m` to every cell over cells the robot's centre
 // may occupy (inflated cost below kInscribedObstacle, known or not per
