@@ -1,4 +1,20 @@
-# The `aimbot` command. Its pieces are a library so tests can drive them.
+# The `aimbot` command: two programs (issue 15, start-up; src/cli.hpp).
+#  - aimbot_cli: what the small process needs (the parser, the usage text,
+#    `register`). It uses registration's headers only: the program that
+#    links it chooses the library, with PCL's GICP or without.
+#  - aimbot_tools: every other command's pieces, a library so tests can
+#    drive them.
+#  - `aimbot` (src/main.cpp): what users run; linked with --as-needed so the
+#    loader maps only the shared libraries its code calls.
+#  - `aimbot-full` (src/full_main.cpp): every command; `aimbot` execs it.
+add_library(aimbot_cli
+  src/cli.cpp
+  src/register_command.cpp
+)
+target_include_directories(aimbot_cli PUBLIC src)
+target_link_libraries(aimbot_cli PUBLIC aimbot_io aimbot_stack_registration_headers)
+aimbot_warnings(aimbot_cli)
+
 add_library(aimbot_tools
   src/scenario.cpp
   src/run_scenario.cpp
@@ -28,7 +44,6 @@ add_library(aimbot_tools
   src/model_views.cpp
   src/plan_command.cpp
   src/plan_scenario.cpp
-  src/register_command.cpp
   src/ros2_link.cpp
 )
 target_include_directories(aimbot_tools PUBLIC src)
@@ -38,7 +53,18 @@ target_link_libraries(aimbot_tools
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 aimbot_warnings(aimbot_tools)
 
+add_executable(aimbot_full src/full_main.cpp)
+set_target_properties(aimbot_full PROPERTIES OUTPUT_NAME aimbot-full)
+target_compile_definitions(aimbot_full PRIVATE AIMBOT_VERSION="${PROJECT_VERSION}")
+# aimbot_cli first: the registration library it calls comes after it, with
+# aimbot_tools' dependencies.
+target_link_libraries(aimbot_full PRIVATE aimbot_cli aimbot_tools aimbot_stack_registration)
+aimbot_warnings(aimbot_full)
+
 add_executable(aimbot src/main.cpp)
 target_compile_definitions(aimbot PRIVATE AIMBOT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(aimbot PRIVATE aimbot_tools)
+target_link_libraries(aimbot PRIVATE aimbot_cli aimbot_stack_registration_without_pcl)
+target_link_options(aimbot PRIVATE -Wl,--as-needed)
 aimbot_warnings(aimbot)
+# Whatever runs `aimbot` (tests, scenarios) runs the full program behind it.
+add_dependencies(aimbot aimbot_full)

@@ -1,6 +1,8 @@
-// The `aimbot` command. Exit status: 0 success (a run whose criteria all
-// passed), 1 a run that failed a criterion, 2 bad input (one line on stderr
-// naming the file and key), 3 an internal error.
+// `aimbot-full`: every command of `aimbot`, for the commands the small
+// `aimbot` process hands on (main.cpp; cli.hpp says which). It links the whole
+// system, so its start-up is the dynamic loader's work on every library
+// behind it; users run `aimbot`, which starts this only when needed. Exit
+// status as cli.hpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +19,7 @@
 #include "aimbot/io/map_io.hpp"
 #include "aimbot/sim/groundtruth.hpp"
 #include "aimbot/sim/world_generator.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "emulate_command.hpp"
 #include "compare_pose_command.hpp"
@@ -33,93 +36,13 @@
 namespace {
 
 using aimbot::InputError;
+using aimbot::tools::Args;
+using aimbot::tools::parse_args;
 namespace fs = std::filesystem;
 
 // Bounds of a pose on the command line (see Args::bounded).
 constexpr double kMaxPositionM = 1e6;
 constexpr double kMaxAngleDeg = 3600.0;
-
-const char* kUsage =
-    "usage:\n"
-    "  aimbot run SCENARIO.yaml --out DIR [--seed N] [--world WORLD.sdf --start X Y YAW_DEG] [--quiet] [--resume] [--record]\n"
-    "                                       [--ros2-domain N]\n"
-    "                                       (--resume: a killed mission goes on from DIR's checkpoint;\n"
-    "                                        --record: what the robot took and sent, to DIR/robot.bag;\n"
-    "                                        --ros2-domain: scan, odom, tf, map on ROS 2 in DDS domain N)\n"
-    "  aimbot run SCENARIO.yaml --backend real [--devices ROBOT.yaml] --out DIR   (the robot's own devices)\n"
-    "  aimbot emulate SCENARIO.yaml --out DIR   (a real-backend scenario on the simulated robot's emulated devices)\n"
-    "  aimbot sweep SCENARIO.yaml --out DIR [--seeds 1-20] [--worlds 1-5] [--jobs N]   (worlds: generator seeds)\n"
-    "  aimbot report RUN_DIR                (report.html again from RUN_DIR/metrics.json and its images)\n"
-    "  aimbot sense WORLD.sdf --pose X Y YAW_DEG --out DIR [--pan DEG] [--tilt DEG] [--seed N]\n"
-    "  aimbot world export WORLD.sdf --out DIR [--resolution M] [--spacing M]\n"
-    "  aimbot world generate --seed N --out FILE.sdf\n"
-    "  aimbot slam LOG.bag|LOG.clf --out DIR [--front-end graph|pipeline] [--no-odometry] [--no-loop-closure]\n"
-    "  aimbot slam-eval TRAJECTORY.tum RELATIONS\n"
-    "  aimbot compare-pose SCENARIO.yaml\n"
-    "  aimbot plan MAP.yaml --out DIR [--config PLAN.yaml] [--start X Y]\n"
-    "  aimbot reconstruct SCANS_DIR --out DIR [--config RECON.yaml] [--method fast|color_icp|gicp] [--target model|previous] [--no-refine] [--no-colour]\n"
-    "  aimbot register SOURCE.ply|pcd TARGET.ply|pcd --out FILE [--init FILE] [--method fast|color_icp|gicp] [--voxel M] [--max-distance M] [--colour-weight W]\n";
-
-struct Args {
-  std::vector<std::string> positional;
-  std::vector<std::pair<std::string, std::vector<std::string>>> flags;
-
-  const std::vector<std::string>* flag(const std::string& name) const {
-    for (const auto& f : flags) if (f.first == name) return &f.second;
-    return nullptr;
-  }
-  std::string need(const std::string& name) const {
-    const auto* v = flag(name);
-    if (!v || v->empty()) throw InputError("command line: missing " + name);
-    return v->front();
-  }
-  double number(const std::string& name, double fallback) const {
-    const auto* v = flag(name);
-    if (!v) return fallback;
-    return parse((*v)[0], name);
-  }
-  // A position or angle a robot in a building can have: a number beyond
-  // `limit` (1e20 m, a yaw of 1e300 degrees) is finite but meaningless in
-  // single-precision geometry, and is refused here rather than deep in the
-  // ray tracer.
-  static double bounded(const std::string& s, const std::string& name, double limit) {
-    const double x = parse(s, name);
-    if (std::abs(x) > limit)
-      throw InputError("command line: " + name + ": " + s + " is beyond +-" + std::to_string(static_cast<long>(limit)));
-    return x;
-  }
-  static double parse(const std::string& s, const std::string& name) {
-    try {
-      std::size_t used = 0;
-      const double x = std::stod(s, &used);
-      if (used != s.size() || !std::isfinite(x)) throw std::invalid_argument(s);
-      return x;
-    } catch (const std::exception&) {
-      throw InputError("command line: " + name + ": not a number: '" + s + "'");
-    }
-  }
-};
-
-// Flags take a fixed number of values; anything else is positional.
-Args parse_args(int argc, char** argv, int first, const std::vector<std::pair<std::string, int>>& known) {
-  Args a;
-  for (int i = first; i < argc; ++i) {
-    const std::string s = argv[i];
-    if (s.rfind("--", 0) == 0) {
-      auto it = std::find_if(known.begin(), known.end(), [&](const auto& k) { return k.first == s; });
-      if (it == known.end()) throw InputError("command line: unknown option " + s);
-      std::vector<std::string> values;
-      for (int k = 0; k < it->second; ++k) {
-        if (i + 1 >= argc) throw InputError("command line: " + s + " needs " + std::to_string(it->second) + " value(s)");
-        values.push_back(argv[++i]);
-      }
-      a.flags.emplace_back(s, values);
-    } else {
-      a.positional.push_back(s);
-    }
-  }
-  return a;
-}
 
 std::uint64_t parse_seed(const Args& a) {
   const double s = a.number("--seed", 1);
@@ -251,22 +174,6 @@ int cmd_plan(int argc, char** argv) {
   return aimbot::tools::plan_command(o);
 }
 
-// Exit 0 converged, 1 not converged (the initial guess is written), 2 bad input.
-int cmd_register(int argc, char** argv) {
-  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--init", 1}, {"--method", 1}, {"--voxel", 1}, {"--max-distance", 1}, {"--colour-weight", 1}});
-  if (a.positional.size() != 2) throw InputError("command line: register takes SOURCE and TARGET clouds");
-  aimbot::tools::RegisterCommandOptions o;
-  o.source_path = a.positional[0];
-  o.target_path = a.positional[1];
-  o.out_path = a.need("--out");
-  if (a.flag("--init")) o.init_path = a.need("--init");
-  if (a.flag("--method")) o.method = a.need("--method");
-  o.voxel_m = a.number("--voxel", o.voxel_m);
-  o.max_correspondence_m = a.number("--max-distance", o.max_correspondence_m);
-  o.colour_weight = a.number("--colour-weight", o.colour_weight);
-  return aimbot::tools::register_command(o);
-}
-
 int cmd_world(int argc, char** argv) {
   if (argc < 3) throw InputError("command line: world needs 'export' or 'generate'");
   const std::string sub = argv[2];
@@ -293,12 +200,13 @@ int cmd_world(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  using aimbot::tools::command_usage;
   if (argc < 2) {
     std::fputs("aimbot: error: missing command (see aimbot --help)\n", stderr);
     return 2;
   }
   if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    std::fputs(kUsage, stdout);
+    std::fputs(aimbot::tools::usage_text(), stdout);
     return 0;
   }
   if (!std::strcmp(argv[1], "--version")) {
@@ -309,15 +217,12 @@ int main(int argc, char** argv) {
   // `aimbot COMMAND --help`: that command's usage lines.
   for (int i = 2; i < argc; ++i)
     if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-      const std::string usage = kUsage, prefix = "  aimbot " + cmd + " ";
-      std::string lines;
-      for (std::size_t at = 0; (at = usage.find(prefix, at)) != std::string::npos; at += prefix.size())
-        lines += usage.substr(at, usage.find('\n', at) - at + 1);
+      const std::string lines = command_usage(cmd);
       if (lines.empty()) break;  // not a command: the error below
-      std::fputs(("usage:\n" + lines).c_str(), stdout);
+      std::fputs(lines.c_str(), stdout);
       return 0;
     }
-  try {
+  return aimbot::tools::run_guarded([&]() -> int {
     if (cmd == "run") return cmd_run(argc, argv);
     if (cmd == "sweep") return cmd_sweep(argc, argv);
     if (cmd == "emulate") {
@@ -331,7 +236,7 @@ int main(int argc, char** argv) {
     if (cmd == "slam-eval") return cmd_slam_eval(argc, argv);
     if (cmd == "plan") return cmd_plan(argc, argv);
     if (cmd == "reconstruct") return cmd_reconstruct(argc, argv);
-    if (cmd == "register") return cmd_register(argc, argv);
+    if (cmd == "register") return aimbot::tools::register_command(aimbot::tools::parse_register_args(argc, argv));
     if (cmd == "report") {
       if (argc != 3) throw InputError("command line: report takes one RUN_DIR");
       const std::string dir = argv[2];
@@ -346,17 +251,5 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "aimbot: error: unknown command '%s' (see aimbot --help)\n", cmd.c_str());
     return 2;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "aimbot: error: %s\n", aimbot::printable(e.what()).c_str());
-    return 2;
-  } catch (const fs::filesystem_error& e) {
-    // A path the user gave that the system refuses (below a file, a symlink
-    // loop, no permission, a full disk): bad input, not a defect of ours.
-    std::fprintf(stderr, "aimbot: error: %s: %s\n", aimbot::printable(e.path1().string()).c_str(),
-                 aimbot::printable(e.code().message()).c_str());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "aimbot: internal error: %s\n", aimbot::printable(e.what()).c_str());
-    return 3;
-  }
+  });
 }

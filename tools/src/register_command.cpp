@@ -11,6 +11,7 @@
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/io/cloud_io.hpp"
 #include "aimbot/stack/registration.hpp"
+#include "cli.hpp"
 
 namespace aimbot::tools {
 
@@ -93,6 +94,21 @@ int register_command(const RegisterCommandOptions& o) {
   if (!r.converged) std::printf("failure %s (wrote the initial guess to %s)\n", r.failure.c_str(), o.out_path.c_str());
   else std::printf("wrote %s\n", o.out_path.c_str());
   return r.converged ? 0 : 1;
+}
+
+RegisterCommandOptions parse_register_args(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--init", 1}, {"--method", 1}, {"--voxel", 1}, {"--max-distance", 1}, {"--colour-weight", 1}});
+  if (a.positional.size() != 2) throw InputError("command line: register takes SOURCE and TARGET clouds");
+  RegisterCommandOptions o;
+  o.source_path = a.positional[0];
+  o.target_path = a.positional[1];
+  o.out_path = a.need("--out");
+  if (a.flag("--init")) o.init_path = a.need("--init");
+  if (a.flag("--method")) o.method = a.need("--method");
+  o.voxel_m = a.number("--voxel", o.voxel_m);
+  o.max_correspondence_m = a.number("--max-distance", o.max_correspondence_m);
+  o.colour_weight = a.number("--colour-weight", o.colour_weight);
+  return o;
 }
 
 }  // namespace aimbot::tools

@@ -36,6 +36,11 @@ struct RegisterCommandOptions {
 
 int register_command(const RegisterCommandOptions& options);
 
+// The options of `aimbot register ARGS...` (argv[1] is "register"): the
+// flags above; InputError on an unknown, bad or missing one. Numbers are
+// range-checked by register_command.
+RegisterCommandOptions parse_register_args(int argc, char** argv);
+
 // Four lines "r00 r01 r02 tx" ... "0 0 0 1". Throws InputError naming the file
 // and line when a line is not four numbers, the last row is not 0 0 0 1 or the
 // rotation is not orthonormal (to 1e-3; then re-orthonormalised).

@@ -1,0 +1,73 @@
+// `aimbot`, the command users run (issue 15, start-up). It answers
+// `--version`, `--help` and `COMMAND --help`, and runs `register` with our
+// own methods, in this process, which links only the cloud readers and the
+// registration library without PCL: the dynamic loader has a handful of
+// libraries to map instead of about two hundred. Every other command, and
+// `register --method gicp`, is handed to `aimbot-full` next to this program
+// by exec (same arguments, same process id, same exit status), so a user
+// still has one command. Exit status as cli.hpp.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "cli.hpp"
+#include "register_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Replaces this process by the full program. Why exec and not dlopen of a
+// plug-in: our libraries are static and built as position-independent
+// executables' code, which cannot go into a shared object without building
+// everything again with -fPIC; exec needs nothing of the kind, and the full
+// program's start-up then costs what it always did, no more.
+[[noreturn]] void run_full_program(char** argv) {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path full = (ec ? fs::path(argv[0]) : self).parent_path() / "aimbot-full";
+  ::execv(full.c_str(), argv);
+  std::fprintf(stderr, "aimbot: internal error: cannot start %s: %s\n", full.c_str(), std::strerror(errno));
+  std::exit(3);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using aimbot::tools::command_usage;
+  if (argc < 2) {
+    std::fputs("aimbot: error: missing command (see aimbot --help)\n", stderr);
+    return 2;
+  }
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs(aimbot::tools::usage_text(), stdout);
+    return 0;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("aimbot %s\n", AIMBOT_VERSION);
+    return 0;
+  }
+  const std::string cmd = argv[1];
+  // `aimbot COMMAND --help`: that command's usage lines. An unknown command
+  // goes on to the full program, whose error names it.
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      const std::string lines = command_usage(cmd);
+      if (lines.empty()) break;
+      std::fputs(lines.c_str(), stdout);
+      return 0;
+    }
+  if (cmd == "register") {
+    return aimbot::tools::run_guarded([&]() -> int {
+      const aimbot::tools::RegisterCommandOptions o = aimbot::tools::parse_register_args(argc, argv);
+      if (o.method == "gicp") run_full_program(argv);  // PCL's GICP lives there
+      return aimbot::tools::register_command(o);
+    });
+  }
+  run_full_program(argv);
+}
