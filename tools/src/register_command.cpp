@@ -71,11 +71,14 @@ int register_command(const RegisterCommandOptions& o) {
   options.max_plane_rmse_ratio = 0.35;  // raw depth's noise lets a wrong pose fit nearly as well as a right one
   const Eigen::Isometry3d init = o.init_path.empty() ? Eigen::Isometry3d::Identity() : read_transform_file(o.init_path);
   const io::CloudFile source = io::read_cloud(o.source_path), target = io::read_cloud(o.target_path);
-  const stack::RegistrationScales scales =
-      auto_voxel || auto_distance ? stack::choose_registration_scales(source.cloud, target.cloud) : stack::RegistrationScales{};
-  options.voxel_m = auto_voxel ? scales.voxel_m : o.voxel_m;
   // A given voxel bounds the automatic search radius from below (the
-  // coarsest pyramid level must hold more than one cell).
+  // coarsest pyramid level must hold more than one cell); the spacing is
+  // measured only when the voxel is chosen from it.
+  const stack::RegistrationScales scales =
+      auto_voxel      ? stack::choose_registration_scales(source.cloud, target.cloud)
+      : auto_distance ? stack::registration_scales_for_voxel(source.cloud, target.cloud, o.voxel_m)
+                      : stack::RegistrationScales{};
+  options.voxel_m = auto_voxel ? scales.voxel_m : o.voxel_m;
   options.max_correspondence_m = auto_distance ? std::max(scales.max_correspondence_m, 2.5 * options.voxel_m) : o.max_correspondence_m;
   if (!(options.max_correspondence_m > 0)) options.max_correspondence_m = stack::RegistrationOptions{}.max_correspondence_m;
   const stack::RegistrationResult r = stack::register_clouds(source.cloud, target.cloud, init, options);
@@ -85,7 +88,8 @@ int register_command(const RegisterCommandOptions& o) {
               target.dropped_non_finite);
   std::printf("scales voxel_m %.6g (%s) max_distance_m %.6g (%s)", options.voxel_m, auto_voxel ? "from the data" : "given",
               options.max_correspondence_m, auto_distance ? "from the data" : "given");
-  if (auto_voxel || auto_distance) std::printf(": median spacing %.6g m, extent %.6g m", scales.spacing_m, scales.extent_m);
+  if (auto_voxel) std::printf(": median spacing %.6g m, extent %.6g m", scales.spacing_m, scales.extent_m);
+  else if (auto_distance) std::printf(": extent %.6g m", scales.extent_m);
   std::printf("\nconverged %s\niterations %d\ninlier_ratio %.4f\nrmse_m %.6f\nplane_rmse_m %.6f\ndirection_share %.3f\n"
               "degenerate_directions %d\nmotion_m %.6f (allowed %.6f)\nseconds %.4f\n",
               r.converged ? "yes" : "no", r.iterations, r.inlier_ratio, r.rmse_m, r.plane_rmse_m, r.direction_share,

@@ -75,4 +75,13 @@ RegistrationScales choose_registration_scales(const PointCloud& source, const Po
   return s;
 }
 
+RegistrationScales registration_scales_for_voxel(const PointCloud& source, const PointCloud& target, double voxel_m) {
+  RegistrationScales s;
+  if (source.empty() || target.empty()) return s;
+  s.extent_m = std::max(robust_extent(source.points), robust_extent(target.points));
+  s.voxel_m = voxel_m;
+  s.max_correspondence_m = std::max(s.extent_m / 2.0, 2.5 * voxel_m);
+  return s;
+}
+
 }  // namespace aimbot::stack

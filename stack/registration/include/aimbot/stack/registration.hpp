@@ -222,5 +222,10 @@ struct RegistrationScales {
 };
 RegistrationScales choose_registration_scales(const PointCloud& source, const PointCloud& target,
                                               std::size_t point_budget = 25000);
+// The same rule for a caller who gives the voxel: extent_m and
+// max_correspondence_m = max(extent / 2, 2.5 * voxel_m), voxel_m as given;
+// spacing_m is not measured (0): only the voxel's choice needs it, and
+// measuring it builds a k-d tree over every point of both clouds.
+RegistrationScales registration_scales_for_voxel(const PointCloud& source, const PointCloud& target, double voxel_m);
 
 }  // namespace aimbot::stack
