@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <sstream>
+#include <string_view>
 
 #include "aimbot/hal/error.hpp"
 #include "cloud_io_detail.hpp"
@@ -25,6 +26,31 @@ bool ply_type(const std::string& t, char& kind, int& size) {
   return false;
 }
 
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || c == '\n'; }
+
+// The next number of an ASCII record in [c, end), moving c past it; false
+// when there is none. std::from_chars first (locale-free, no copy: strtod was
+// most of a bunny command's reading); what it refuses or stops inside (a
+// leading '+', hex, a value beyond double's range, which strtod makes inf)
+// goes to strtod on a copy of the token, so every value is strtod's, as before.
+bool next_number(const char*& c, const char* end, double& out) {
+  while (c < end && is_blank(*c)) ++c;
+  if (c == end) return false;
+  const auto [stop, ec] = std::from_chars(c, end, out);
+  if (ec == std::errc() && (stop == end || is_blank(*stop))) {
+    c = stop;
+    return true;
+  }
+  const char* token_end = c;
+  while (token_end < end && !is_blank(*token_end)) ++token_end;
+  const std::string token(c, token_end);
+  char* used = nullptr;
+  out = std::strtod(token.c_str(), &used);
+  if (used == token.c_str()) return false;
+  c += used - token.c_str();
+  return true;
+}
+
 struct Element {
   std::string name;
   std::uint64_t count = 0;
@@ -38,12 +64,13 @@ struct Element {
 CloudFile read_ply(const std::string& file, const std::string& bytes) {
   std::size_t pos = 0;
   int line_no = 0;
+  // A view into `bytes`, without its end of line.
   auto next_line = [&]() {
     const std::size_t eol = bytes.find('\n', pos);
-    std::string line = bytes.substr(pos, eol == std::string::npos ? std::string::npos : eol - pos);
+    std::string_view line = std::string_view(bytes).substr(pos, eol == std::string::npos ? std::string::npos : eol - pos);
     pos = eol == std::string::npos ? bytes.size() : eol + 1;
     ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     return line;
   };
   if (next_line() != "ply") throw input_error(file, "line 1", "not a PLY file (first line is not 'ply')");
@@ -51,7 +78,7 @@ CloudFile read_ply(const std::string& file, const std::string& bytes) {
   std::vector<Element> elements;
   bool ended = false;
   while (pos < bytes.size() && !ended) {
-    const std::string line = next_line();
+    const std::string line(next_line());
     const std::string where = "line " + std::to_string(line_no);
     std::istringstream ss(line);
     std::string key;
@@ -144,14 +171,11 @@ CloudFile read_ply(const std::string& file, const std::string& bytes) {
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (pos >= bytes.size()) throw input_error(file, "element vertex", "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " vertices");
-    const std::string line = next_line();
-    const char* c = line.c_str();
-    for (std::size_t f = 0; f < v.scalars.size(); ++f) {
-      char* end = nullptr;
-      values[f] = std::strtod(c, &end);
-      if (end == c) throw input_error(file, "line " + std::to_string(line_no), "want " + std::to_string(v.scalars.size()) + " numbers");
-      c = end;
-    }
+    const std::string_view line = next_line();
+    const char* c = line.data();
+    for (std::size_t f = 0; f < v.scalars.size(); ++f)
+      if (!next_number(c, line.data() + line.size(), values[f]))
+        throw input_error(file, "line " + std::to_string(line_no), "want " + std::to_string(v.scalars.size()) + " numbers");
     append_point(roles, values, 0, out);
   }
   return out;

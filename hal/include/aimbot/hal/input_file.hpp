@@ -41,9 +41,19 @@ inline std::string read_regular_file(const std::string& path, std::uintmax_t max
                                     std::to_string(max_bytes) + " accepted");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw input_error(path, "", what + " cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // Into a string of the size just measured, then whatever the file grew by
+  // since: one read and no copy, where a stream buffer doubles and copies.
+  std::string text(static_cast<std::size_t>(bytes), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in) {
+    std::ostringstream rest;
+    rest << in.rdbuf();
+    text += rest.str();
+    if (text.size() > max_bytes)
+      throw input_error(path, "", what + " grew beyond the " + std::to_string(max_bytes) + " bytes accepted while it was read");
+  }
+  return text;
 }
 
 }  // namespace aimbot
