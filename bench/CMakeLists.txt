@@ -27,6 +27,16 @@ aimbot_warnings(bench_registration)
 add_test(NAME benchmark.registration COMMAND bench_registration)
 set_tests_properties(benchmark.registration PROPERTIES LABELS benchmark ENVIRONMENT "OMP_NUM_THREADS=1")
 
+# Start-up (issue 15): `aimbot --version` and a whole `aimbot register` on the
+# bunny against the same command in-process; linked like `aimbot` itself.
+add_executable(bench_startup bench_startup.cpp)
+target_link_libraries(bench_startup PRIVATE aimbot_cli aimbot_stack_registration_without_pcl)
+target_compile_definitions(bench_startup PRIVATE AIMBOT_DATA_DIR_DEFAULT="${AIMBOT_DATA_DIR}")
+aimbot_warnings(bench_startup)
+add_dependencies(bench_startup aimbot)
+add_test(NAME benchmark.startup COMMAND bench_startup $<TARGET_FILE:aimbot>)
+set_tests_properties(benchmark.startup PROPERTIES LABELS benchmark)
+
 # Scan planning (issue 4): the original robot's goal-generation timings, tour
 # lengths of every ordering, ours vs the exact optimum, the Willow Garage map.
 add_executable(bench_planning bench_planning.cpp)
