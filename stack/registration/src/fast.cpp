@@ -24,6 +24,9 @@ struct PyramidRun {
   Judgement judged;
 };
 
+// `judged` is filled only when it can choose among starts (fast_search_deg
+// > 0): a run without extra starts (the restart of registration.cpp) is
+// judged by its caller, or compared, never chosen here.
 PyramidRun run_pyramid(const std::vector<GicpLevel>& src, const std::vector<GicpLevel>& tgt, const Eigen::Isometry3d& init,
                        const RegistrationOptions& o, const Judge& judge, double search_rad) {
   PyramidRun r;
@@ -41,7 +44,7 @@ PyramidRun run_pyramid(const std::vector<GicpLevel>& src, const std::vector<Gicp
     r.degenerate = r.degenerate || st.degenerate;
     r.converged = st.converged;  // the finest level decides
   }
-  r.judged = judge(r.T, search_rad);
+  if (o.fast_search_deg > 0) r.judged = judge(r.T, search_rad);
   return r;
 }
 
@@ -49,11 +52,10 @@ bool passes(const PyramidRun& r) { return r.converged && !r.degenerate && r.judg
 
 }  // namespace
 
-RegistrationResult register_fast(const PointCloud& source, const std::vector<GicpLevel>& target,
+RegistrationResult register_fast(const std::vector<GicpLevel>& src, const std::vector<GicpLevel>& target,
                                  const Eigen::Isometry3d& init, const RegistrationOptions& o, const Judge& judge,
                                  double& search_rad) {
   search_rad = 0.0;
-  const std::vector<GicpLevel> src = make_pyramid(source, o, /*knn_fine=*/false, /*build_trees=*/false);
   RegistrationResult res;
   if (src.back().points.size() < 6 || target.back().points.size() < 6) {
     res.failure = "too few points after downsampling (" + std::to_string(src.back().points.size()) + " source, " +
@@ -62,7 +64,7 @@ RegistrationResult register_fast(const PointCloud& source, const std::vector<Gic
   }
   PyramidRun best = run_pyramid(src, target, init, o, judge, 0.0);
   int total_iterations = best.iterations;
-  if (!passes(best) && o.fast_search_deg > 0) {
+  if (o.fast_search_deg > 0 && !passes(best)) {
     const std::string plain = best.judged.failure.empty() ? "did not converge" : best.judged.failure;
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (const auto& p : src.front().points) c += p.cast<double>();

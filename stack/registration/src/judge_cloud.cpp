@@ -114,4 +114,12 @@ JudgeCloud judge_cloud(const GicpLevel& level) {
   return j;
 }
 
+JudgeCloud judge_source_cloud(const GicpLevel& level) {
+  JudgeCloud j;
+  j.points = level.points;
+  j.normals = normals_of(level.covs);
+  j.intensity = level.intensity;
+  return j;
+}
+
 }  // namespace aimbot::stack::detail

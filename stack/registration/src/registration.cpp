@@ -72,10 +72,11 @@ Eigen::Isometry3d orthonormalized(const Eigen::Isometry3d& T) {
 
 // The method's own failure first (it knows why it stopped), then the
 // judgement, then a method that ran out of iterations.
+// `j` receives the judgement of the result returned, for the restart.
 RegistrationResult finish(RegistrationResult r, const Eigen::Isometry3d& init, const detail::Judge& judge, double search_rad,
-                          std::chrono::steady_clock::time_point t0) {
+                          std::chrono::steady_clock::time_point t0, detail::Judgement& j) {
   if (r.T_target_source.matrix().allFinite()) r.T_target_source = orthonormalized(r.T_target_source);
-  const detail::Judgement j = judge(r.T_target_source, search_rad);
+  j = judge(r.T_target_source, search_rad);
   r.inlier_ratio = j.inlier_ratio;
   r.rmse_m = j.rmse_m;
   r.plane_rmse_m = j.plane_rmse_m;
@@ -150,12 +151,19 @@ RegistrationResult register_clouds(const PointCloud& source, const PreparedTarge
   if (prep.cloud.empty()) return reject("empty target cloud", init, t0);
   if (options.method == RegistrationMethod::Fast)
     AIMBOT_CHECK(!prep.levels.empty(), "PreparedTarget was prepared for another method than fast");
-  const detail::JudgeCloud source_judged = detail::judge_cloud(source, options, /*target=*/false);
+  // Fast's source pyramid once, for the first run and the restart (which
+  // changes no option the pyramid depends on); its finest level is the
+  // judgement's source cloud too.
+  std::vector<detail::GicpLevel> source_levels;
+  if (options.method == RegistrationMethod::Fast) source_levels = detail::make_pyramid(source, options, /*knn_fine=*/false, /*build_trees=*/false);
+  const detail::JudgeCloud source_judged = options.method == RegistrationMethod::Fast && options.voxel_m > 0
+                                               ? detail::judge_source_cloud(source_levels.back())
+                                               : detail::judge_cloud(source, options, /*target=*/false);
   const detail::Judge judge(source_judged, prep.judge, init, options);
   double search_rad = 0.0;
   const auto run = [&](const Eigen::Isometry3d& start, const RegistrationOptions& o) {
     switch (o.method) {
-      case RegistrationMethod::Fast: return detail::register_fast(source, prep.levels, start, o, judge, search_rad);
+      case RegistrationMethod::Fast: return detail::register_fast(source_levels, prep.levels, start, o, judge, search_rad);
       case RegistrationMethod::ColorIcp: return detail::register_color_icp(source, prep.cloud, start, o);
       case RegistrationMethod::PclGicp: break;
     }
@@ -163,9 +171,9 @@ RegistrationResult register_clouds(const PointCloud& source, const PreparedTarge
   };
   RegistrationResult r = run(init, options);
   const double first_search_rad = search_rad;
-  r = finish(r, init, judge, first_search_rad, t0);
+  detail::Judgement j;
+  r = finish(r, init, judge, first_search_rad, t0, j);
   if (r.converged && options.verify_restart) {
-    const detail::Judgement j = judge(r.T_target_source, first_search_rad);
     r.failure = restart_disagrees(r, j, judge, source_judged, options, run);
     if (!r.failure.empty()) {
       r.converged = false;

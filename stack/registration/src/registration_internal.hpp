@@ -85,6 +85,10 @@ double median_spacing(const std::vector<Eigen::Vector3f>& points, const KdTree& 
 JudgeCloud judge_cloud(const PointCloud& cloud, const RegistrationOptions& options, bool target);
 // From Fast's finest target level (no second pass over the raw cloud).
 JudgeCloud judge_cloud(const GicpLevel& finest_target_level);
+// A source's from its finest Fast level at voxel_m > 0, the same points,
+// normals and intensities judge_cloud(source, options, false) makes from the
+// raw cloud, without that second pass.
+JudgeCloud judge_source_cloud(const GicpLevel& finest_source_level);
 
 struct Judgement {
   double inlier_ratio = 0, rmse_m = 0, plane_rmse_m = 0, direction_share = 0, motion_m = 0, allowed_motion_m = 0;
@@ -121,7 +125,9 @@ class Judge {
 // register_clouds applies the judgement and the fallback. `judge` is the
 // call's judgement, for the methods' own choices (Fast's extra starts, PCL
 // GICP's growing distance); search_rad receives Fast's search rotation.
-RegistrationResult register_fast(const PointCloud& source, const std::vector<GicpLevel>& target,
+// register_fast's `source`: make_pyramid(source cloud, options, false, false),
+// built once by register_clouds for the first run and its restart.
+RegistrationResult register_fast(const std::vector<GicpLevel>& source, const std::vector<GicpLevel>& target,
                                  const Eigen::Isometry3d& init, const RegistrationOptions& options, const Judge& judge,
                                  double& search_rad);
 RegistrationResult register_color_icp(const PointCloud& source, const PointCloud& target, const Eigen::Isometry3d& init,
