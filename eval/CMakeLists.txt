@@ -22,6 +22,6 @@ add_library(aimbot_eval
 target_include_directories(aimbot_eval PUBLIC include)
 target_link_libraries(aimbot_eval
   PUBLIC aimbot_io
-  PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS} PkgConfig::OSMESA
+  PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc PkgConfig::OSMESA
 )
 aimbot_warnings(aimbot_eval)

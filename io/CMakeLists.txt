@@ -14,9 +14,12 @@ add_library(aimbot_io
   src/cloud_io_pcd.cpp
   src/cloud_io_ply.cpp
   src/scan_folder.cpp
+  src/png.cpp
 )
 target_include_directories(aimbot_io PUBLIC include)
-target_link_libraries(aimbot_io PUBLIC aimbot_hal PRIVATE yaml-cpp)
+# libpng (Debian: libpng-dev) only in src/png.cpp; imgcodecs is not used (png.hpp says why).
+find_package(PNG REQUIRED)
+target_link_libraries(aimbot_io PUBLIC aimbot_hal PRIVATE yaml-cpp PNG::PNG)
 aimbot_warnings(aimbot_io)
 
 # gzip'ed CARMEN logs when zlib is there (Debian: zlib1g-dev); without it

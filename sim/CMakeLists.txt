@@ -20,8 +20,7 @@ target_include_directories(aimbot_sim PUBLIC include)
 target_include_directories(aimbot_sim SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 target_link_libraries(aimbot_sim
   PUBLIC aimbot_hal aimbot_io Eigen3::Eigen
-  PRIVATE embree sdformat12::sdformat12 ${AIMBOT_CONSOLE_BRIDGE_LIBRARY} tinyobjloader::tinyobjloader ${BULLET_LIBRARIES}
-          opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE embree sdformat12::sdformat12 ${AIMBOT_CONSOLE_BRIDGE_LIBRARY} tinyobjloader::tinyobjloader ${BULLET_LIBRARIES})
 aimbot_warnings(aimbot_sim)
 # Lets sqrt inline (no errno branch); results are unchanged, unlike -ffast-math.
 target_compile_options(aimbot_sim PRIVATE -fno-math-errno)

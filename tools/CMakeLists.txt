@@ -4,8 +4,9 @@
 #    links it chooses the library, with PCL's GICP or without.
 #  - aimbot_tools: every other command's pieces, a library so tests can
 #    drive them.
-#  - `aimbot` (src/main.cpp): what users run; linked with --as-needed so the
-#    loader maps only the shared libraries its code calls.
+#  - `aimbot` (src/main.cpp): what users run; linked with --as-needed (Debian's
+#    GCC passes it by default; explicit because this program's start-up
+#    depends on it) so the loader maps only the shared libraries its code calls.
 #  - `aimbot-full` (src/full_main.cpp): every command; `aimbot` execs it.
 add_library(aimbot_cli
   src/cli.cpp
@@ -50,7 +51,7 @@ target_include_directories(aimbot_tools PUBLIC src)
 target_compile_definitions(aimbot_tools PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(aimbot_tools
   PUBLIC aimbot_sim aimbot_sim_devices aimbot_hal_real aimbot_eval aimbot_io aimbot_stack_odometry aimbot_stack_pipeline aimbot_stack_localization aimbot_stack_reconstruction aimbot_hal_replay aimbot_stack_planning aimbot_stack_registration aimbot_stack_robot aimbot_hal_dds
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+  PRIVATE opencv_core opencv_imgproc nlohmann_json::nlohmann_json)
 aimbot_warnings(aimbot_tools)
 
 add_executable(aimbot_full src/full_main.cpp)

@@ -8,11 +8,11 @@
 #include <stdexcept>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/atomic_file.hpp"
+#include "aimbot/io/png.hpp"
 
 namespace aimbot::eval {
 namespace {
@@ -211,9 +211,7 @@ void draw_bars(cv::Mat& img, const Frame& f, const BarChart& c, bool limit) {
 }
 
 void save_png(const cv::Mat& img, const std::string& path) {
-  std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", img, png)) throw input_error(path, "", "PNG encoding failed");
-  io::write_file_atomic(path, std::string(png.begin(), png.end()));
+  io::write_file_atomic(path, io::encode_png(io::PngPixels{img.cols, img.rows, img.channels(), img.depth() == CV_16U ? 16 : 8, img.channels() >= 3, img.data, img.step}));
 }
 
 void save_no_data(cv::Mat& img, const std::string& path) {

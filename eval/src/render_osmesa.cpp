@@ -10,12 +10,10 @@
 #include <Eigen/Geometry>  // cross()
 #include <GL/osmesa.h>  // includes GL/gl.h
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/atomic_file.hpp"
+#include "aimbot/io/png.hpp"
 
 namespace aimbot::eval {
 namespace {
@@ -247,12 +245,7 @@ void write_png(const RgbImage& image, const std::string& path) {
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
     throw input_error(path, "", "malformed image (" + std::to_string(image.width) + "x" +
                                     std::to_string(image.height) + ", " + std::to_string(image.rgb.size()) + " bytes)");
-  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", bgr, png)) throw input_error(path, "", "PNG encoding failed");
-  io::write_file_atomic(path, std::string(png.begin(), png.end()));
+  io::write_file_atomic(path, io::encode_png(io::PngPixels{image.width, image.height, 3, 8, false, image.rgb.data(), 0}));
 }
 
 }  // namespace aimbot::eval

@@ -12,11 +12,11 @@
 #include <optional>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/atomic_file.hpp"
+#include "aimbot/io/png.hpp"
 
 namespace aimbot::eval {
 namespace {
@@ -199,9 +199,7 @@ void render_map_png(const hal::OccupancyGrid& grid_in, const std::vector<Traject
   text("x", o + cv::Point(len + pad / 2, row_h / 4));
   text("y", o + cv::Point(pad, -len + row_h / 4));
 
-  std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", img, png)) throw input_error(png_path, "", "PNG encoding failed");
-  io::write_file_atomic(png_path, std::string(png.begin(), png.end()));
+  io::write_file_atomic(png_path, io::encode_png(io::PngPixels{img.cols, img.rows, img.channels(), img.depth() == CV_16U ? 16 : 8, img.channels() >= 3, img.data, img.step}));
 }
 
 namespace {

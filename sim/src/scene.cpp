@@ -1,48 +1,29 @@
 #include "aimbot/sim/scene.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <map>
 
-#include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "aimbot/hal/error.hpp"
 #include "aimbot/hal/input_file.hpp"
+#include "aimbot/io/png.hpp"
 
 namespace aimbot::sim {
 
 Texture load_texture(const std::string& path) {
   // Read here, decoded from memory: the file check refuses devices and pipes,
-  // and OpenCV's own warning lines are silenced so the error is one line.
+  // and the decoder prints nothing, so an error is one line.
   const std::string bytes = read_regular_file(path, 256u << 20, "texture");
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
-  cv::Mat bgr;
-  if (!bytes.empty()) {
-    // libpng prints its warnings and errors to stderr itself, past OpenCV's
-    // log level; our one line below says what went wrong. Worlds load before
-    // any worker thread starts, so nothing else is writing to stderr.
-    std::fflush(stderr);
-    const int saved = ::dup(STDERR_FILENO);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (saved >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
-    bgr = cv::imdecode(raw, cv::IMREAD_COLOR);
-    if (saved >= 0 && null >= 0) ::dup2(saved, STDERR_FILENO);
-    if (null >= 0) ::close(null);
-    if (saved >= 0) ::close(saved);
+  io::Rgb8Image image;
+  try {
+    image = io::decode_png_rgb8(bytes, path);
+  } catch (const InputError&) {
+    throw input_error(path, "", "cannot read texture image (PNG expected)");
   }
-  if (bgr.empty()) throw input_error(path, "", "cannot read texture image (PNG expected)");
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   Texture t;
-  t.width = rgb.cols;
-  t.height = rgb.rows;
-  t.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
+  t.width = image.width;
+  t.height = image.height;
+  t.rgb = std::move(image.rgb);
   return t;
 }
 

@@ -6,11 +6,11 @@
 #include <sstream>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/atomic_file.hpp"
+#include "aimbot/io/png.hpp"
 
 namespace aimbot::tools {
 namespace {
@@ -20,9 +20,7 @@ namespace fs = std::filesystem;
 void write_png_atomic(const cv::Mat& img, const std::string& path) {
   // Encoded in memory, then written by the one writer that checks for a
   // full disk and leaves no temporary file behind.
-  std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", img, png)) throw input_error(path, "", "cannot encode PNG");
-  io::write_file_atomic(path, std::string(png.begin(), png.end()));
+  io::write_file_atomic(path, io::encode_png(io::PngPixels{img.cols, img.rows, img.channels(), img.depth() == CV_16U ? 16 : 8, img.channels() >= 3, img.data, img.step}));
 }
 
 }  // namespace

@@ -5,13 +5,13 @@
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/io/atomic_file.hpp"
 #include "aimbot/io/map_io.hpp"
+#include "aimbot/io/png.hpp"
 #include "aimbot/stack/planning/scan_plan_yaml.hpp"
 #include "scenario.hpp"
 
@@ -85,9 +85,7 @@ std::string render_plan_png(const hal::OccupancyGrid& grid, const pl::ScanPlan& 
     cv::putText(img, std::to_string(i + 1), p + cv::Point(radius, -radius), cv::FONT_HERSHEY_SIMPLEX, 0.4, {30, 30, 160}, 1, cv::LINE_AA);
   }
   if (start_m) cv::drawMarker(img, px(*start_m), {200, 40, 200}, cv::MARKER_CROSS, 4 * radius, 2);
-  std::vector<std::uint8_t> png;
-  cv::imencode(".png", img, png);
-  return std::string(png.begin(), png.end());
+  return io::encode_png(io::PngPixels{img.cols, img.rows, img.channels(), 8, img.channels() >= 3, img.data, img.step});
 }
 
 int plan_command(const PlanCommandOptions& o) {
