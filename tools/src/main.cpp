@@ -1,8 +1,8 @@
 // `aimbot`, the command users run (issue 15, start-up). It answers
 // `--version`, `--help` and `COMMAND --help`, and runs `register` with our
 // own methods, in this process, which links only the cloud readers and the
-// registration library without PCL: the dynamic loader has a handful of
-// libraries to map instead of about two hundred. Every other command, and
+// registration library without PCL: the dynamic loader maps the C and C++
+// runtimes only, not the simulator's, PCL's, OpenCV's and DDS's libraries. Every other command, and
 // `register --method gicp`, is handed to `aimbot-full` next to this program
 // by exec (same arguments, same process id, same exit status), so a user
 // still has one command. Exit status as cli.hpp.

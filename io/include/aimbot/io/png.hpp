@@ -1,8 +1,8 @@
 // PNG images in memory, through libpng (only in io/src/png.cpp). Why not
 // OpenCV's imgcodecs: that module links every codec OpenCV knows (GDAL,
-// OpenEXR, TIFF, JPEG 2000, DICOM and about 130 shared libraries with them),
-// which every program that used it paid for at each start (issue 15); PNG is
-// the one format written or read here.
+// OpenEXR, TIFF, JPEG 2000, DICOM and the libraries behind each), which every
+// program that used it paid for at each start (issue 15); PNG is the one
+// format written or read here.
 #pragma once
 
 #include <cstddef>
