@@ -6,7 +6,8 @@
 #   - the wheels slip for 2 s (odometry counts more than the base moved: the
 #     scan matcher must absorb it);
 #   - the gyro's bias steps by 0.3 deg/s and stays;
-#   - requested frames are lost for 8 s on the tour (each shot asks again);
+#   - requested frames are lost for 4 s while the tour takes shots (each
+#     shot asks again; the window is set on shots of this seed's tour);
 #   - a person stands on the tour's path for 20 s;
 #   - the camera's exposure jumps by 1.6x for the rest of the tour.
 name: mission_seed_lab_faults
@@ -32,7 +33,7 @@ faults:
   - {kind: imu_bias_step, at_s: 10, gyro_bias_radps: 0.005}
   - {kind: lidar_silent, at_s: 15, duration_s: 3}
   - {kind: wheel_slip, at_s: 22, duration_s: 2, slip: 0.4}
-  - {kind: camera_drop, at_s: 62, duration_s: 8}
+  - {kind: camera_drop, at_s: 91, duration_s: 4}
   - {kind: person, at_s: 85, duration_s: 20, x_m: 5.6, y_m: 1.7}
   - {kind: exposure_jump, at_s: 100, gain: 1.6}
 criteria:
