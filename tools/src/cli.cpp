@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -124,6 +125,31 @@ int run_guarded(const std::function<int()>& body) {
     std::fprintf(stderr, "aimbot: internal error: %s\n", printable(e.what()).c_str());
     return 3;
   }
+}
+
+std::optional<int> answer_without_work(int argc, char** argv, const char* version) {
+  if (argc < 2) {
+    std::fputs("aimbot: error: missing command (see aimbot --help)\n", stderr);
+    return 2;
+  }
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs(usage_text(), stdout);
+    return 0;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("aimbot %s\n", version);
+    return 0;
+  }
+  // `aimbot COMMAND --help`: that command's usage lines; for what is no
+  // command, the caller's own error.
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      const std::string lines = command_usage(argv[1]);
+      if (lines.empty()) break;
+      std::fputs(lines.c_str(), stdout);
+      return 0;
+    }
+  return std::nullopt;
 }
 
 }  // namespace aimbot::tools

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,6 +44,10 @@ Args parse_args(int argc, char** argv, int first, const std::vector<std::pair<st
 const char* usage_text();
 // `command`'s usage lines with the "usage:" header, or "" for an unknown command.
 std::string command_usage(const std::string& command);
+// What both programs answer before any work: no command (exit 2), `--help`,
+// `--version` (printed as `aimbot VERSION`) and `COMMAND --help` (exit 0).
+// Empty when the command line asks for a command's work.
+std::optional<int> answer_without_work(int argc, char** argv, const char* version);
 
 // Runs `body` and maps what escapes it to the exit status: InputError and a
 // filesystem_error (a path the system refuses) are bad input, 2; any other

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -200,28 +201,8 @@ int cmd_world(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  using aimbot::tools::command_usage;
-  if (argc < 2) {
-    std::fputs("aimbot: error: missing command (see aimbot --help)\n", stderr);
-    return 2;
-  }
-  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    std::fputs(aimbot::tools::usage_text(), stdout);
-    return 0;
-  }
-  if (!std::strcmp(argv[1], "--version")) {
-    std::printf("aimbot %s\n", AIMBOT_VERSION);
-    return 0;
-  }
+  if (const std::optional<int> answered = aimbot::tools::answer_without_work(argc, argv, AIMBOT_VERSION)) return *answered;
   const std::string cmd = argv[1];
-  // `aimbot COMMAND --help`: that command's usage lines.
-  for (int i = 2; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-      const std::string lines = command_usage(cmd);
-      if (lines.empty()) break;  // not a command: the error below
-      std::fputs(lines.c_str(), stdout);
-      return 0;
-    }
   return aimbot::tools::run_guarded([&]() -> int {
     if (cmd == "run") return cmd_run(argc, argv);
     if (cmd == "sweep") return cmd_sweep(argc, argv);

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "cli.hpp"
@@ -39,29 +40,8 @@ namespace fs = std::filesystem;
 }  // namespace
 
 int main(int argc, char** argv) {
-  using aimbot::tools::command_usage;
-  if (argc < 2) {
-    std::fputs("aimbot: error: missing command (see aimbot --help)\n", stderr);
-    return 2;
-  }
-  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    std::fputs(aimbot::tools::usage_text(), stdout);
-    return 0;
-  }
-  if (!std::strcmp(argv[1], "--version")) {
-    std::printf("aimbot %s\n", AIMBOT_VERSION);
-    return 0;
-  }
+  if (const std::optional<int> answered = aimbot::tools::answer_without_work(argc, argv, AIMBOT_VERSION)) return *answered;
   const std::string cmd = argv[1];
-  // `aimbot COMMAND --help`: that command's usage lines. An unknown command
-  // goes on to the full program, whose error names it.
-  for (int i = 2; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-      const std::string lines = command_usage(cmd);
-      if (lines.empty()) break;
-      std::fputs(lines.c_str(), stdout);
-      return 0;
-    }
   if (cmd == "register") {
     return aimbot::tools::run_guarded([&]() -> int {
       const aimbot::tools::RegisterCommandOptions o = aimbot::tools::parse_register_args(argc, argv);
