@@ -3,6 +3,7 @@
 add_library(aimbot_stack_slam
   src/pose_graph.cpp
   src/probability_grid.cpp
+  src/submap_field.cpp
   src/correlative_matcher.cpp
   src/graph_slam.cpp
   src/scan_graph.cpp

@@ -9,129 +9,6 @@
 
 namespace aimbot::stack {
 
-SubmapField::SubmapField(const ProbabilityGrid& grid, double sigma_m, float occupied_log_odds)
-    : resolution_m_(grid.resolution_m()), max_distance_m_(3.0 * sigma_m) {
-  const int r = static_cast<int>(std::ceil(max_distance_m_ / resolution_m_));
-  x0_ = grid.min_cell().x() - r;
-  y0_ = grid.min_cell().y() - r;
-  width_ = grid.size().x() + 2 * r;
-  height_ = grid.size().y() + 2 * r;
-  if (grid.empty()) width_ = height_ = 0;
-  distance_.assign(static_cast<std::size_t>(width_) * height_, static_cast<float>(max_distance_m_));
-  nearest_.assign(distance_.size(), -1);
-  // Surface elements: the mean hit of every occupied cell.
-  std::vector<Eigen::Vector2i> surfel_cell;
-  for (int iy = grid.min_cell().y(); iy < grid.min_cell().y() + grid.size().y(); ++iy)
-    for (int ix = grid.min_cell().x(); ix < grid.min_cell().x() + grid.size().x(); ++ix) {
-      if (grid.log_odds(ix, iy) <= occupied_log_odds) continue;
-      Eigen::Vector2d m;
-      if (!grid.mean_hit(ix, iy, &m)) m = Eigen::Vector2d((ix + 0.5) * resolution_m_, (iy + 0.5) * resolution_m_);
-      surfels_.push_back({m.cast<float>(), Eigen::Vector2f::Zero()});
-      surfel_cell.emplace_back(ix, iy);
-    }
-  // Index of surfels by cell for the normal fit.
-  std::vector<std::int32_t> by_cell(distance_.size(), -1);
-  for (std::size_t k = 0; k < surfels_.size(); ++k)
-    by_cell[static_cast<std::size_t>(surfel_cell[k].y() - y0_) * width_ + (surfel_cell[k].x() - x0_)] = static_cast<std::int32_t>(k);
-  for (std::size_t k = 0; k < surfels_.size(); ++k) {
-    // Normal from the surfels within two cells (PCA); none at corners and clutter.
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-    int n = 0;
-    for (int dy = -2; dy <= 2; ++dy)
-      for (int dx = -2; dx <= 2; ++dx) {
-        const int x = surfel_cell[k].x() + dx - x0_, y = surfel_cell[k].y() + dy - y0_;
-        if (x < 0 || y < 0 || x >= width_ || y >= height_) continue;
-        const std::int32_t j = by_cell[static_cast<std::size_t>(y) * width_ + x];
-        if (j < 0) continue;
-        const Eigen::Vector2d q = surfels_[static_cast<std::size_t>(j)].point.cast<double>();
-        mean += q;
-        cov += q * q.transpose();
-        ++n;
-      }
-    // Too few neighbours (the ragged end of what a scan reached, a lone
-    // reading): no surface to match against, or it would fake a feature.
-    if (n < 3) {
-      surfels_[k].usable = false;
-      continue;
-    }
-    mean /= n;
-    cov = cov / n - mean * mean.transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-    if (eig.eigenvalues()(0) > 0.1 * eig.eigenvalues()(1)) continue;  // not a line: a corner (point to point)
-    surfels_[k].normal = eig.eigenvectors().col(0).cast<float>();
-  }
-  // Distances from every cell centre to the nearest surfel within the radius.
-  for (std::size_t k = 0; k < surfels_.size(); ++k) {
-    const Eigen::Vector2i c = surfel_cell[k];
-    const Eigen::Vector2f m = surfels_[k].point;
-    for (int dy = -r; dy <= r; ++dy) {
-      const int y = c.y() + dy - y0_;
-      for (int dx = -r; dx <= r; ++dx) {
-        const int x = c.x() + dx - x0_;
-        const std::size_t f = static_cast<std::size_t>(y) * width_ + x;
-        const Eigen::Vector2f centre(static_cast<float>((c.x() + dx + 0.5) * resolution_m_),
-                                     static_cast<float>((c.y() + dy + 0.5) * resolution_m_));
-        const float d = (centre - m).norm();
-        if (d < distance_[f]) {
-          distance_[f] = d;
-          nearest_[f] = static_cast<std::int32_t>(k);
-        }
-      }
-    }
-  }
-  cells_.resize(distance_.size());
-  const double inv = 1.0 / (2.0 * sigma_m * sigma_m);
-  for (std::size_t i = 0; i < cells_.size(); ++i)
-    cells_[i] = distance_[i] >= max_distance_m_ ? 0.0f : static_cast<float>(std::exp(-distance_[i] * distance_[i] * inv));
-}
-
-SubmapField SubmapField::max_pooled(int factor) const {
-  SubmapField c;
-  c.resolution_m_ = resolution_m_ * factor;
-  c.max_distance_m_ = max_distance_m_;
-  auto fdiv = [factor](int a) { return a >= 0 ? a / factor : -((-a + factor - 1) / factor); };
-  c.x0_ = fdiv(x0_);
-  c.y0_ = fdiv(y0_);
-  c.width_ = fdiv(x0_ + width_ - 1) - c.x0_ + 1;
-  c.height_ = fdiv(y0_ + height_ - 1) - c.y0_ + 1;
-  c.cells_.assign(static_cast<std::size_t>(c.width_) * c.height_, 0.0f);
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
-      const int cx = fdiv(x + x0_) - c.x0_, cy = fdiv(y + y0_) - c.y0_;
-      float& v = c.cells_[static_cast<std::size_t>(cy) * c.width_ + cx];
-      v = std::max(v, cells_[static_cast<std::size_t>(y) * width_ + x]);
-    }
-  return c;
-}
-
-const SubmapField::Surfel* SubmapField::nearest_surfel(const Eigen::Vector2d& p) const {
-  const int x = static_cast<int>(std::floor(p.x() / resolution_m_)) - x0_;
-  const int y = static_cast<int>(std::floor(p.y() / resolution_m_)) - y0_;
-  if (x < 0 || y < 0 || x >= width_ || y >= height_ || nearest_.empty()) return nullptr;
-  const std::int32_t k = nearest_[static_cast<std::size_t>(y) * width_ + x];
-  return k < 0 ? nullptr : &surfels_[static_cast<std::size_t>(k)];
-}
-
-double SubmapField::distance(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
-  // Cell centres sit at (i + 0.5) * res.
-  const double gx = p.x() / resolution_m_ - 0.5, gy = p.y() / resolution_m_ - 0.5;
-  const int ix = static_cast<int>(std::floor(gx)), iy = static_cast<int>(std::floor(gy));
-  const double fx = gx - ix, fy = gy - iy;
-  auto d = [&](int x, int y) {
-    x -= x0_;
-    y -= y0_;
-    if (x < 0 || y < 0 || x >= width_ || y >= height_) return max_distance_m_;
-    return static_cast<double>(distance_[static_cast<std::size_t>(y) * width_ + x]);
-  };
-  const double d00 = d(ix, iy), d10 = d(ix + 1, iy), d01 = d(ix, iy + 1), d11 = d(ix + 1, iy + 1);
-  if (gradient) {
-    gradient->x() = ((d10 - d00) * (1 - fy) + (d11 - d01) * fy) / resolution_m_;
-    gradient->y() = ((d01 - d00) * (1 - fx) + (d11 - d10) * fx) / resolution_m_;
-  }
-  return (d00 * (1 - fx) + d10 * fx) * (1 - fy) + (d01 * (1 - fx) + d11 * fx) * fy;
-}
-
 namespace {
 
 struct Candidate {
@@ -169,16 +46,9 @@ std::vector<Candidate> search(const SubmapField& f, const std::vector<Eigen::Vec
       cells[i] = Eigen::Vector2i(static_cast<int>(std::floor(x / res)), static_cast<int>(std::floor(y / res)));
     }
     std::fill(scores.begin(), scores.end(), 0.0f);
-    for (const Eigen::Vector2i& cell : cells) {
-      for (int ky = -n; ky <= n; ++ky) {
-        const int iy = cell.y() + ky;
-        if (iy < f.y0() || iy >= f.y0() + f.height()) continue;
-        const float* row = f.row(iy);
-        const int kx0 = std::max(-n, f.x0() - cell.x()), kx1 = std::min(n, f.x0() + f.width() - 1 - cell.x());
-        float* out = &scores[static_cast<std::size_t>(ky + n) * side];
-        for (int kx = kx0; kx <= kx1; ++kx) out[kx + n] += row[cell.x() + kx - f.x0()];
-      }
-    }
+    for (const Eigen::Vector2i& cell : cells)
+      for (int ky = -n; ky <= n; ++ky)
+        f.accumulate_row(cell.x() - n, cell.y() + ky, side, &scores[static_cast<std::size_t>(ky + n) * side]);
     for (int ky = -n; ky <= n; ++ky)
       for (int kx = -n; kx <= n; ++kx) {
         Candidate cand;

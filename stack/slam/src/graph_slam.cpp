@@ -9,18 +9,21 @@ namespace aimbot::stack {
 
 struct GraphSlam::Submap {
   int anchor = 0;  // node whose frame the grid lives in
-  ProbabilityGrid grid;
+  // The log-odds grid, while scans are inserted; a finished submap keeps its
+  // matching fields only (loop closure needs nothing else), so memory grows
+  // with the surfaces mapped rather than with the area every submap swept.
+  std::unique_ptr<ProbabilityGrid> grid;
   int keyframes = 0;
   bool finished = false;
   std::vector<int> nodes;
   Eigen::Vector2d centre_sum = Eigen::Vector2d::Zero();  // of node positions in the anchor frame
   std::unique_ptr<SubmapField> fine, coarse;
   bool dirty = true;
-  explicit Submap(double res) : grid(res) {}
+  explicit Submap(double res) : grid(std::make_unique<ProbabilityGrid>(res)) {}
   // Fine and max-pooled fields, rebuilt after the grid changed.
   void update_fields(double sigma) {
     if (!dirty && fine) return;
-    fine = std::make_unique<SubmapField>(grid, sigma);
+    fine = std::make_unique<SubmapField>(*grid, sigma);
     coarse = std::make_unique<SubmapField>(fine->max_pooled(4));
     dirty = false;
   }
@@ -184,7 +187,7 @@ void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, cons
   for (int idx : active_) {
     Submap& sm = *submaps_[static_cast<std::size_t>(idx)];
     const hal::Pose2 T_anchor_scan = between(node_pose(sm.anchor), T_map_scan);
-    if (!sm.grid.insert(Eigen::Vector2d(T_anchor_scan.x_m, T_anchor_scan.y_m), transformed(T_anchor_scan, rec.points),
+    if (!sm.grid->insert(Eigen::Vector2d(T_anchor_scan.x_m, T_anchor_scan.y_m), transformed(T_anchor_scan, rec.points),
                         transformed(T_anchor_scan, rec.no_returns)))
       ++stats_.grid_refused;
     sm.keyframes++;
@@ -196,6 +199,7 @@ void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, cons
     Submap& done = *submaps_[static_cast<std::size_t>(active_.front())];
     done.finished = true;
     done.update_fields(options_.likelihood_sigma_m);
+    done.grid.reset();
     active_.erase(active_.begin());
   }
   if (options_.loop_closure && node % std::max(1, options_.loop_every_keyframes) == 0) try_loop_closure(node, rec.points);

@@ -16,61 +16,9 @@
 
 #include "aimbot/hal/types.hpp"
 #include "aimbot/stack/probability_grid.hpp"
+#include "aimbot/stack/submap_field.hpp"
 
 namespace aimbot::stack {
-
-// Per cell, exp(-d^2 / (2 sigma^2)) of the distance d to the nearest
-// occupied cell of the source grid (0 beyond 3 sigma and outside), and d
-// itself truncated at 3 sigma (the refinement minimizes it: a chamfer
-// distance whose gradient has unit length, so its Hessian is an honest
-// information matrix).
-class SubmapField {
- public:
-  SubmapField(const ProbabilityGrid& grid, double sigma_m, float occupied_log_odds = 0.4f);
-  // A coarser field whose cells hold the maximum of factor x factor cells, so
-  // a coarse score bounds every fine score beneath it.
-  SubmapField max_pooled(int factor) const;
-
-  double resolution_m() const { return resolution_m_; }
-  float at(int ix, int iy) const {
-    const int x = ix - x0_, y = iy - y0_;
-    if (x < 0 || y < 0 || x >= width_ || y >= height_) return 0.0f;
-    return cells_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)];
-  }
-  // Bilinear distance (m) at a point and its gradient; max distance outside.
-  // (Kept for diagnostics; refinement uses nearest_surfel.)
-  double distance(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const;
-  double max_distance_m() const { return max_distance_m_; }
-  int x0() const { return x0_; }
-  int y0() const { return y0_; }
-  int width() const { return width_; }
-  int height() const { return height_; }
-  const float* row(int iy) const { return &cells_[static_cast<std::size_t>(iy - y0_) * static_cast<std::size_t>(width_)]; }
-
- private:
-  SubmapField() = default;
-  double resolution_m_ = 0.05;
-  int x0_ = 0, y0_ = 0, width_ = 0, height_ = 0;
-  double max_distance_m_ = 0.15;
-  std::vector<float> cells_;     // likelihood
-  std::vector<float> distance_;  // truncated distance (m); empty when max-pooled
- public:
-  // The surface element nearest to a cell: the mean hit point of the nearest
-  // occupied cell and the normal of the surface there (zero when too few
-  // neighbours to fit one). Refinement measures point-to-line distances to it,
-  // which is exact below the cell size (a distance field sampled at cell
-  // centres is biased by up to half a cell).
-  struct Surfel {
-    Eigen::Vector2f point = Eigen::Vector2f::Zero();
-    Eigen::Vector2f normal = Eigen::Vector2f::Zero();
-    bool usable = true;
-  };
-  const Surfel* nearest_surfel(const Eigen::Vector2d& p) const;
-
- private:
-  std::vector<Surfel> surfels_;
-  std::vector<std::int32_t> nearest_;  // per cell: index into surfels_, -1 none
-};
 
 struct SearchWindow {
   double linear_m = 0.2;          // +- in x and y
