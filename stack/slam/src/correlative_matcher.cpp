@@ -49,14 +49,19 @@ std::vector<Candidate> search(const SubmapField& f, const std::vector<Eigen::Vec
     for (const Eigen::Vector2i& cell : cells)
       for (int ky = -n; ky <= n; ++ky)
         f.accumulate_row(cell.x() - n, cell.y() + ky, side, &scores[static_cast<std::size_t>(ky + n) * side]);
+    // Per rotation, not per cell: the angle terms (wrap_angle is a libm
+    // remainder) and, with no preference for the prediction, the penalty.
+    const double yaw = wrap_angle(th);
+    const double dth = wrap_angle(yaw - prior.yaw_rad);
+    const bool penalised = w_t != 0.0 || w_r != 0.0;
     for (int ky = -n; ky <= n; ++ky)
       for (int kx = -n; kx <= n; ++kx) {
         Candidate cand;
         cand.raw = scores[static_cast<std::size_t>(ky + n) * side + (kx + n)] * inv_n;
-        cand.pose = {centre.x_m + kx * res, centre.y_m + ky * res, wrap_angle(th)};
+        if (best.size() >= keep && cand.raw <= best.back().score) continue;  // the penalty only lowers it
+        cand.pose = {centre.x_m + kx * res, centre.y_m + ky * res, yaw};
         const double dx = cand.pose.x_m - prior.x_m, dy = cand.pose.y_m - prior.y_m;
-        const double dth = wrap_angle(cand.pose.yaw_rad - prior.yaw_rad);
-        cand.score = cand.raw * std::exp(-(w_t * (dx * dx + dy * dy) + w_r * dth * dth));
+        cand.score = penalised ? cand.raw * std::exp(-(w_t * (dx * dx + dy * dy) + w_r * dth * dth)) : cand.raw;
         if (best.size() < keep || cand.score > best.back().score) {
           best.push_back(cand);
           std::sort(best.begin(), best.end(), [](const Candidate& l, const Candidate& r) { return l.score > r.score; });

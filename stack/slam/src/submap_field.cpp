@@ -111,29 +111,37 @@ SubmapField SubmapField::max_pooled(int factor) const {
   c.resolution_m_ = resolution_m_ * factor;
   c.sigma_m_ = sigma_m_;
   c.max_distance_m_ = max_distance_m_;
+  c.dense_ = true;
   auto fdiv = [factor](int a) { return a >= 0 ? a / factor : -((-a + factor - 1) / factor); };
-  if (width_ == 0) return c;
-  c.x0_ = fdiv(x0_);
-  c.y0_ = fdiv(y0_);
-  c.width_ = fdiv(x0_ + width_ - 1) - c.x0_ + 1;
-  c.height_ = fdiv(y0_ + height_ - 1) - c.y0_ + 1;
-  c.tiles_x_ = (c.width_ + kTileCells - 1) / kTileCells;
-  c.tiles_y_ = (c.height_ + kTileCells - 1) / kTileCells;
-  c.tile_index_.assign(static_cast<std::size_t>(c.tiles_x_) * static_cast<std::size_t>(c.tiles_y_), -1);
-  for (int ty = 0; ty < tiles_y_; ++ty)
-    for (int tx = 0; tx < tiles_x_; ++tx) {
-      const std::int32_t t = tile_index_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
-      if (t < 0) continue;
-      for (int y = ty * kTileCells; y < std::min(height_, (ty + 1) * kTileCells); ++y)
-        for (int x = tx * kTileCells; x < std::min(width_, (tx + 1) * kTileCells); ++x) {
-          const float v = likelihood_[static_cast<std::size_t>(t) * kTileArea + in_tile(x, y)];
-          if (v <= 0.0f) continue;  // the pooled cell starts at 0
-          const int cx = fdiv(x + x0_) - c.x0_, cy = fdiv(y + y0_) - c.y0_;
-          const std::size_t i = static_cast<std::size_t>(c.tile_for(cx, cy, 0.0f)) * kTileArea + in_tile(cx, cy);
-          c.likelihood_[i] = std::max(c.likelihood_[i], v);
-        }
-    }
-  c.likelihood_.shrink_to_fit();
+  // Bounds: the pooled cells of the non-zero fine cells (all else is 0).
+  auto for_each_nonzero = [&](auto&& f) {
+    for (int ty = 0; ty < tiles_y_; ++ty)
+      for (int tx = 0; tx < tiles_x_; ++tx) {
+        const std::int32_t t = tile_index_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
+        if (t < 0) continue;
+        for (int y = ty * kTileCells; y < std::min(height_, (ty + 1) * kTileCells); ++y)
+          for (int x = tx * kTileCells; x < std::min(width_, (tx + 1) * kTileCells); ++x) {
+            const float v = likelihood_[static_cast<std::size_t>(t) * kTileArea + in_tile(x, y)];
+            if (v > 0.0f) f(fdiv(x + x0_), fdiv(y + y0_), v);
+          }
+      }
+  };
+  int lo_x = 0, lo_y = 0, hi_x = -1, hi_y = -1;
+  for_each_nonzero([&](int cx, int cy, float) {
+    if (hi_x < lo_x) { lo_x = hi_x = cx; lo_y = hi_y = cy; }
+    lo_x = std::min(lo_x, cx); hi_x = std::max(hi_x, cx);
+    lo_y = std::min(lo_y, cy); hi_y = std::max(hi_y, cy);
+  });
+  if (hi_x < lo_x) return c;
+  c.x0_ = lo_x;
+  c.y0_ = lo_y;
+  c.width_ = hi_x - lo_x + 1;
+  c.height_ = hi_y - lo_y + 1;
+  c.likelihood_.assign(static_cast<std::size_t>(c.width_) * static_cast<std::size_t>(c.height_), 0.0f);
+  for_each_nonzero([&](int cx, int cy, float v) {
+    float& dst = c.likelihood_[static_cast<std::size_t>(cy - c.y0_) * c.width_ + (cx - c.x0_)];
+    dst = std::max(dst, v);
+  });
   return c;
 }
 
@@ -142,18 +150,25 @@ void SubmapField::accumulate_row(int ix0, int iy, int count, float* out) const {
   if (y < 0 || y >= height_) return;
   const int base = ix0 - x0_;
   const int x_end = std::min(base + count, width_);
+  if (dense_) {
+    const float* row = &likelihood_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_)];
+    for (int x = std::max(base, 0); x < x_end; ++x) out[x - base] += row[x];
+    return;
+  }
   const std::size_t tile_row = static_cast<std::size_t>(y / kTileCells) * static_cast<std::size_t>(tiles_x_);
   const int row_offset = (y % kTileCells) * kTileCells;
-  for (int x = std::max(base, 0); x < x_end;) {
-    const int tx = x / kTileCells;
-    const int tile_end = std::min((tx + 1) * kTileCells, x_end);
-    const std::int32_t t = tile_index_[tile_row + static_cast<std::size_t>(tx)];
+  // x is never negative here: unsigned shifts and masks, no divisions.
+  for (unsigned x = static_cast<unsigned>(std::max(base, 0)); static_cast<int>(x) < x_end;) {
+    const unsigned tx = x / kTileCells;
+    const unsigned tile_end = std::min((tx + 1) * kTileCells, static_cast<unsigned>(x_end));
+    const std::int32_t t = tile_index_[tile_row + tx];
     if (t < 0) {
       x = tile_end;
       continue;
     }
     const float* src = &likelihood_[static_cast<std::size_t>(t) * kTileArea + static_cast<std::size_t>(row_offset)];
-    for (; x < tile_end; ++x) out[x - base] += src[x % kTileCells];
+    float* dst = out + (static_cast<int>(x) - base);
+    for (; x < tile_end; ++x) *dst++ += src[x % kTileCells];
   }
 }
 

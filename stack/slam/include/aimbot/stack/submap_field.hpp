@@ -32,11 +32,18 @@ class SubmapField {
   SubmapField(const ProbabilityGrid& grid, double sigma_m, float occupied_log_odds = 0.4f);
   // A coarser field whose cells hold the maximum of factor x factor cells, so
   // a coarse score bounds every fine score beneath it. It has likelihoods
-  // only (no surface elements).
+  // only (no surface elements) and is stored densely over the box of its
+  // non-zero cells: a wide search reads it most, and it has factor^2 fewer
+  // cells.
   SubmapField max_pooled(int factor) const;
 
   double resolution_m() const { return resolution_m_; }
   float at(int ix, int iy) const {
+    if (dense_) {
+      const int x = ix - x0_, y = iy - y0_;
+      if (x < 0 || y < 0 || x >= width_ || y >= height_) return 0.0f;
+      return likelihood_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)];
+    }
     const std::int32_t t = tile_at(ix, iy);
     if (t < 0) return 0.0f;
     return likelihood_[static_cast<std::size_t>(t) * kTileArea + in_tile(ix - x0_, iy - y0_)];
@@ -54,7 +61,6 @@ class SubmapField {
   int y0() const { return y0_; }
   int width() const { return width_; }
   int height() const { return height_; }
-  std::size_t tiles() const { return likelihood_.size() / kTileArea; }
   // Heap bytes held (tiles, tile index, surface elements).
   std::size_t memory_bytes() const;
 
@@ -90,6 +96,7 @@ class SubmapField {
   int x0_ = 0, y0_ = 0, width_ = 0, height_ = 0;
   int tiles_x_ = 0, tiles_y_ = 0;
   double max_distance_m_ = 0.15;
+  bool dense_ = false;                    // likelihood_ row-major over the bounds, no tiles
   std::vector<std::int32_t> tile_index_;  // per tile of the bounds: index, -1 absent
   std::vector<float> likelihood_;         // kTileArea per present tile
   std::vector<std::int32_t> nearest_;     // kTileArea per present tile: surfel, -1 none; empty when pooled
