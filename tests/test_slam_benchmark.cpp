@@ -135,7 +135,7 @@ TEST(SlamBenchmark, UnmatchedRelationsAreCountedNotUsed) {
   EXPECT_EQ(ev::slam_benchmark_json(none),
             "{\"relations\":3,\"matched\":0,\"unmatched\":3,\"trans_mean_m\":null,\"trans_std_m\":null,"
             "\"rot_mean_deg\":null,\"rot_std_deg\":null,\"trans_sq_mean_m2\":null,\"trans_sq_std_m2\":null,"
-            "\"rot_sq_mean_deg2\":null,\"rot_sq_std_deg2\":null}");
+            "\"rot_sq_mean_deg2\":null,\"rot_sq_std_deg2\":null,\"trans_max_m\":null,\"trans_over_1m\":0}");
 }
 
 TEST(SlamBenchmark, ReadsRelationsAndRejectsMalformedLines) {

@@ -101,6 +101,8 @@ SlamBenchmarkResult slam_benchmark(const std::vector<hal::StampedPose>& estimate
   std::tie(out.rot_mean_deg, out.rot_std_deg) = mean_std(rot_deg);
   std::tie(out.trans_sq_mean_m2, out.trans_sq_std_m2) = mean_std(trans_sq_m2);
   std::tie(out.rot_sq_mean_deg2, out.rot_sq_std_deg2) = mean_std(rot_sq_deg2);
+  out.trans_max_m = trans_m.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::max_element(trans_m.begin(), trans_m.end());
+  out.trans_over_1m = static_cast<std::size_t>(std::count_if(trans_m.begin(), trans_m.end(), [](double t) { return t > 1.0; }));
   return out;
 }
 
@@ -117,6 +119,8 @@ std::string slam_benchmark_json(const SlamBenchmarkResult& r) {
   j["trans_sq_std_m2"] = number_or_null(r.trans_sq_std_m2);
   j["rot_sq_mean_deg2"] = number_or_null(r.rot_sq_mean_deg2);
   j["rot_sq_std_deg2"] = number_or_null(r.rot_sq_std_deg2);
+  j["trans_max_m"] = number_or_null(r.trans_max_m);
+  j["trans_over_1m"] = r.trans_over_1m;
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 

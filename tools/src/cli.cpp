@@ -32,7 +32,7 @@ const char* kUsage =
     "  aimbot world export WORLD.sdf --out DIR [--resolution M] [--spacing M]\n"
     "  aimbot world generate --seed N --out FILE.sdf\n"
     "  aimbot slam LOG.bag|LOG.clf --out DIR [--front-end graph|pipeline] [--no-odometry] [--no-loop-closure]\n"
-    "  aimbot slam-eval TRAJECTORY.tum RELATIONS\n"
+    "  aimbot slam-eval TRAJECTORY.tum RELATIONS [--min-span-s S] [--max-span-s S]\n"
     "  aimbot compare-pose SCENARIO.yaml\n"
     "  aimbot plan MAP.yaml --out DIR [--config PLAN.yaml] [--start X Y]\n"
     "  aimbot reconstruct SCANS_DIR --out DIR [--config RECON.yaml] [--method fast|color_icp|gicp] [--target model|previous] [--no-refine] [--no-colour]\n"

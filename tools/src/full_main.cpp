@@ -145,9 +145,12 @@ int cmd_slam(int argc, char** argv) {
 }
 
 int cmd_slam_eval(int argc, char** argv) {
-  const Args a = parse_args(argc, argv, 2, {});
+  const Args a = parse_args(argc, argv, 2, {{"--min-span-s", 1}, {"--max-span-s", 1}});
   if (a.positional.size() != 2) throw InputError("command line: slam-eval takes TRAJECTORY.tum RELATIONS");
-  return aimbot::tools::slam_eval_command(a.positional[0], a.positional[1]);
+  aimbot::tools::SlamEvalSpan span;
+  if (a.flag("--min-span-s")) span.min_s = Args::bounded(a.need("--min-span-s"), "--min-span-s", 1e9);
+  if (a.flag("--max-span-s")) span.max_s = Args::bounded(a.need("--max-span-s"), "--max-span-s", 1e9);
+  return aimbot::tools::slam_eval_command(a.positional[0], a.positional[1], span);
 }
 
 int cmd_reconstruct(int argc, char** argv) {

@@ -1,7 +1,11 @@
 #include "slam_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +18,24 @@
 #include "aimbot/stack/mapping_pipeline.hpp"
 
 namespace aimbot::tools {
+namespace {
+
+// The process's resident and peak resident memory (MB) from /proc (Linux);
+// 0 where unavailable. Read every 1000 scans, so how memory grows with the
+// log is measured, not guessed from the peak alone.
+double proc_status_mb(const char* key) {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return 0.0;
+  char line[256];
+  double kb = 0.0;
+  const std::size_t n = std::strlen(key);
+  while (std::fgets(line, sizeof line, f))
+    if (std::strncmp(line, key, n) == 0) kb = std::atof(line + n);
+  std::fclose(f);
+  return kb / 1024.0;
+}
+
+}  // namespace
 
 int slam_command(const SlamCommandOptions& o) {
   // Options first: a typo must not cost a minute of log reading.
@@ -45,17 +67,25 @@ int slam_command(const SlamCommandOptions& o) {
     graph = std::make_unique<stack::GraphSlam>(options);
   }
   // The stack sees the log only through the replay backend's HAL roles.
+  // Each scan's processing is timed: the robot program runs this live, so
+  // the worst scan matters as much as the total.
+  std::vector<double> scan_ms;
+  nlohmann::ordered_json rss_by_scans = nlohmann::ordered_json::array();
   while (replay.advance()) {
     const std::optional<hal::LaserScan> scan = robot.laser->take_scan();
     if (!scan) continue;
     const std::optional<hal::Pose2> odom = o.use_odometry ? robot.odometry->pose() : std::nullopt;
+    const auto s0 = std::chrono::steady_clock::now();
     if (pipeline) {
       if (odom) pipeline->add_odometry(*odom, robot.clock->now());
       pipeline->add_scan(*scan);
     } else {
       graph->add_scan(*scan, T_base_laser, odom);
     }
+    scan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count());
+    if (scan_ms.size() % 1000 == 0) rss_by_scans.push_back({scan_ms.size(), proc_status_mb("VmRSS:")});
   }
+  const auto t_finish = std::chrono::steady_clock::now();
   if (pipeline) pipeline->finish();
   else graph->finish();
   const stack::GraphSlam& slam = pipeline ? pipeline->slam() : *graph;
@@ -64,11 +94,21 @@ int slam_command(const SlamCommandOptions& o) {
   const auto& st = slam.stats();
   // A log with no scan the SLAM could use (empty, one-beam scans, all ranges
   // NaN) has no map to write: that is the log's fault, said as such.
-  if (slam.trajectory().empty() || slam.map().width == 0 || slam.map().height == 0)
+  const std::vector<hal::StampedPose> trajectory = slam.trajectory();
+  const hal::OccupancyGrid map = slam.map();
+  if (trajectory.empty() || map.width == 0 || map.height == 0)
     throw input_error(o.log_path, "", "no usable laser scan (" + std::to_string(st.scans) + " scans read, " +
                                           std::to_string(st.skipped_scans) + " skipped): nothing to map");
-  io::write_tum(o.out_dir + "/trajectory.tum", slam.trajectory());
-  io::write_map(slam.map(), o.out_dir + "/map.yaml");
+  io::write_tum(o.out_dir + "/trajectory.tum", trajectory);
+  io::write_map(map, o.out_dir + "/map.yaml");
+  const double mapped_m2 = static_cast<double>(std::count_if(map.cells.begin(), map.cells.end(), [](auto c) { return c >= 0; })) *
+                           map.resolution_m * map.resolution_m;
+  std::vector<double> sorted_ms = scan_ms;
+  std::sort(sorted_ms.begin(), sorted_ms.end());
+  const auto quantile_ms = [&](double q) {
+    return sorted_ms.empty() ? 0.0 : sorted_ms[std::min(sorted_ms.size() - 1, static_cast<std::size_t>(q * sorted_ms.size()))];
+  };
+  const std::size_t worst_scan = static_cast<std::size_t>(std::max_element(scan_ms.begin(), scan_ms.end()) - scan_ms.begin());
   const double read_s = std::chrono::duration<double>(t1 - t0).count();
   const double slam_s = std::chrono::duration<double>(t2 - t1).count();
   const double span_s = replay.span_s();
@@ -79,7 +119,11 @@ int slam_command(const SlamCommandOptions& o) {
       {"scan_graph_edges", st.scan_graph.sequential_edges + st.scan_graph.loop_edges},
       {"scan_graph_loop_edges", st.scan_graph.loop_edges}, {"scan_graph_rejected", st.scan_graph.rejected},
       {"scan_graph_unmatched", st.scan_graph.unmatched}, {"scan_graph_s", st.scan_graph.seconds}, {"read_s", read_s},
-      {"slam_s", slam_s}, {"log_span_s", span_s}, {"real_time_factor", slam_s > 0 ? span_s / slam_s : 0.0}};
+      {"slam_s", slam_s}, {"finish_s", std::chrono::duration<double>(t2 - t_finish).count()}, {"log_span_s", span_s},
+      {"real_time_factor", slam_s > 0 ? span_s / slam_s : 0.0}, {"scan_ms_median", quantile_ms(0.5)},
+      {"scan_ms_p99", quantile_ms(0.99)}, {"scan_ms_max", sorted_ms.empty() ? 0.0 : sorted_ms.back()},
+      {"worst_scan_index", worst_scan}, {"mapped_area_m2", mapped_m2}, {"rss_mb_at_scans", rss_by_scans},
+      {"peak_rss_mb", proc_status_mb("VmHWM:")}};
   // nlohmann escapes a `"` in the log's path; invalid UTF-8 becomes U+FFFD.
   const std::string json = timing.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
   io::write_file_atomic(o.out_dir + "/timing.json", json + "\n");

@@ -49,6 +49,8 @@ struct SlamBenchmarkResult {
   double trans_sq_std_m2 = 0.0;
   double rot_sq_mean_deg2 = 0.0;
   double rot_sq_std_deg2 = 0.0;
+  double trans_max_m = 0.0;        // largest translational error (NaN with no match)
+  std::size_t trans_over_1m = 0;   // matched relations off by more than 1 m (a broken map)
 };
 
 // The metric above for an estimated trajectory (any order; only x, y and the
@@ -62,7 +64,7 @@ SlamBenchmarkResult slam_benchmark(const std::vector<hal::StampedPose>& estimate
 // One JSON object on one line (no trailing newline) with keys in this order:
 // relations, matched, unmatched, trans_mean_m, trans_std_m, rot_mean_deg,
 // rot_std_deg, trans_sq_mean_m2, trans_sq_std_m2, rot_sq_mean_deg2,
-// rot_sq_std_deg2. NaN is written as null.
+// rot_sq_std_deg2, trans_max_m, trans_over_1m. NaN is written as null.
 std::string slam_benchmark_json(const SlamBenchmarkResult& result);
 
 }  // namespace aimbot::eval
