@@ -21,8 +21,9 @@ namespace aimbot::tools {
 namespace {
 
 // The process's resident and peak resident memory (MB) from /proc (Linux);
-// 0 where unavailable. Read every 1000 scans, so how memory grows with the
-// log is measured, not guessed from the peak alone.
+// 0 where unavailable. Read after the first scan, every 1000 scans and after
+// the last, so how memory grows with the log is measured, not guessed from
+// the peak alone.
 double proc_status_mb(const char* key) {
   std::FILE* f = std::fopen("/proc/self/status", "r");
   if (!f) return 0.0;
@@ -83,8 +84,9 @@ int slam_command(const SlamCommandOptions& o) {
       graph->add_scan(*scan, T_base_laser, odom);
     }
     scan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count());
-    if (scan_ms.size() % 1000 == 0) rss_by_scans.push_back({scan_ms.size(), proc_status_mb("VmRSS:")});
+    if (scan_ms.size() == 1 || scan_ms.size() % 1000 == 0) rss_by_scans.push_back({scan_ms.size(), proc_status_mb("VmRSS:")});
   }
+  if (scan_ms.size() % 1000 != 0) rss_by_scans.push_back({scan_ms.size(), proc_status_mb("VmRSS:")});
   const auto t_finish = std::chrono::steady_clock::now();
   if (pipeline) pipeline->finish();
   else graph->finish();
