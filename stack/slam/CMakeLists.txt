@@ -6,6 +6,7 @@ add_library(aimbot_stack_slam
   src/submap_field.cpp
   src/correlative_matcher.cpp
   src/graph_slam.cpp
+  src/graph_slam_outputs.cpp
   src/scan_graph.cpp
 )
 target_include_directories(aimbot_stack_slam PUBLIC include)

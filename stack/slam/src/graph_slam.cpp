@@ -272,41 +272,4 @@ hal::Pose2 GraphSlam::scan_pose(std::size_t k) const {
   return compose(node_pose(r.keyframe), r.T_key_scan);
 }
 
-std::vector<hal::StampedPose> GraphSlam::trajectory() const {
-  std::vector<hal::StampedPose> out;
-  out.reserve(scans_.size());
-  for (std::size_t k = 0; k < scans_.size(); ++k) {
-    const ScanRecord& r = scans_[k];
-    const hal::Pose2 p = scan_pose(k);
-    hal::StampedPose sp;
-    sp.stamp = r.stamp;
-    sp.T = Eigen::Isometry3d::Identity();
-    sp.T.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
-    sp.T.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    out.push_back(sp);
-  }
-  return out;
-}
-
-hal::OccupancyGrid GraphSlam::keyframe_map() const {
-  ProbabilityGrid grid(options_.map_resolution_m);
-  for (std::size_t k = 0; k < scans_.size(); ++k) {
-    const ScanRecord& r = scans_[k];
-    if (!r.is_keyframe) continue;
-    const hal::Pose2 p = scan_pose(k);
-    grid.insert(Eigen::Vector2d(p.x_m, p.y_m), transformed(p, r.points), transformed(p, r.no_returns));
-  }
-  return grid.to_occupancy_grid();
-}
-
-hal::OccupancyGrid GraphSlam::map() const {
-  ProbabilityGrid grid(options_.map_resolution_m);
-  for (std::size_t k = 0; k < scans_.size(); ++k) {
-    const ScanRecord& r = scans_[k];
-    const hal::Pose2 p = scan_pose(k);
-    grid.insert(Eigen::Vector2d(p.x_m, p.y_m), transformed(p, r.points), transformed(p, r.no_returns));
-  }
-  return grid.to_occupancy_grid();
-}
-
 }  // namespace aimbot::stack
