@@ -1,6 +1,7 @@
 #include "aimbot/stack/graph_slam.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -30,6 +31,10 @@ struct GraphSlam::Submap {
 };
 
 namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 Eigen::Vector2d apply(const hal::Pose2& T, const Eigen::Vector2d& p) {
   const double c = std::cos(T.yaw_rad), s = std::sin(T.yaw_rad);
@@ -125,10 +130,14 @@ void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_la
     matched = active_.front();
     Submap& sm = *submaps_[static_cast<std::size_t>(matched)];
     const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
+    const auto t_field = std::chrono::steady_clock::now();
     sm.update_fields(options_.likelihood_sigma_m);
+    const auto t_match = std::chrono::steady_clock::now();
+    stats_.field_build_s += std::chrono::duration<double>(t_match - t_field).count();
     local = match_scan_wide(*sm.fine, *sm.coarse, match_points, between(T_map_anchor, predicted), options_.local_window,
                             options_.local_candidates, options_.local_translation_weight, options_.local_rotation_weight,
                             options_.local_prior_info);
+    stats_.local_match_s += seconds_since(t_match);
     if (local.ok && local.score >= options_.min_local_score) T_map_scan = compose(T_map_anchor, local.pose);
     else { ++stats_.local_fallbacks; local.ok = false; }
   }
@@ -198,12 +207,21 @@ void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, cons
   if (submaps_[static_cast<std::size_t>(active_.front())]->keyframes >= options_.keyframes_per_submap) {
     Submap& done = *submaps_[static_cast<std::size_t>(active_.front())];
     done.finished = true;
+    const auto t_field = std::chrono::steady_clock::now();
     done.update_fields(options_.likelihood_sigma_m);
     done.grid.reset();
+    stats_.field_build_s += seconds_since(t_field);
     active_.erase(active_.begin());
   }
+  const auto t_loop = std::chrono::steady_clock::now();
   if (options_.loop_closure && node % std::max(1, options_.loop_every_keyframes) == 0) try_loop_closure(node, rec.points);
+  stats_.loop_search_s += seconds_since(t_loop);
   if (pending_loop_ && ++keyframes_since_optimize_ >= options_.optimize_every_keyframes) optimize();
+  // Memory held by the submaps, for the benchmark's accounting.
+  stats_.submap_bytes = 0;
+  for (const auto& sm : submaps_)
+    stats_.submap_bytes += (sm->grid ? sm->grid->memory_bytes() : 0) + (sm->fine ? sm->fine->memory_bytes() : 0) +
+                           (sm->coarse ? sm->coarse->memory_bytes() : 0);
 }
 
 void GraphSlam::try_loop_closure(int node, const std::vector<Eigen::Vector2d>& points) {
@@ -243,9 +261,11 @@ void GraphSlam::try_loop_closure(int node, const std::vector<Eigen::Vector2d>& p
 }
 
 void GraphSlam::optimize() {
+  const auto t0 = std::chrono::steady_clock::now();
   PoseGraphOptions o;
   o.max_iterations = 20;
   graph_.optimize(o);
+  stats_.optimize_s += seconds_since(t0);
   ++stats_.optimizations;
   pending_loop_ = false;
   keyframes_since_optimize_ = 0;

@@ -81,6 +81,11 @@ struct GraphSlamStats {
   std::size_t scans = 0, skipped_scans = 0, keyframes = 0, submaps = 0;
   std::size_t local_fallbacks = 0, loop_searches = 0, loop_closures = 0, loop_rejected = 0, optimizations = 0;
   std::size_t grid_refused = 0;  // keyframe insertions a submap refused (a pose gone wild)
+  // Where the time goes (s, steady clock): building matching fields, the
+  // front end's scan-to-submap matches, loop-closure searches, optimizations.
+  double field_build_s = 0.0, local_match_s = 0.0, loop_search_s = 0.0, optimize_s = 0.0;
+  // Heap bytes the submaps hold now (grids of active submaps, all fields).
+  std::size_t submap_bytes = 0;
   ScanGraphStats scan_graph;  // zero when refine_scan_graph is off
 };
 
