@@ -145,16 +145,11 @@ SubmapField SubmapField::max_pooled(int factor) const {
   return c;
 }
 
-void SubmapField::accumulate_row(int ix0, int iy, int count, float* out) const {
+void SubmapField::accumulate_row_tiled(int ix0, int iy, int count, float* out) const {
   const int y = iy - y0_;
   if (y < 0 || y >= height_) return;
   const int base = ix0 - x0_;
   const int x_end = std::min(base + count, width_);
-  if (dense_) {
-    const float* row = &likelihood_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_)];
-    for (int x = std::max(base, 0); x < x_end; ++x) out[x - base] += row[x];
-    return;
-  }
   const std::size_t tile_row = static_cast<std::size_t>(y / kTileCells) * static_cast<std::size_t>(tiles_x_);
   const int row_offset = (y % kTileCells) * kTileCells;
   // x is never negative here: unsigned shifts and masks, no divisions.
