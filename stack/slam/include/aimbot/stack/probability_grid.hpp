@@ -49,6 +49,11 @@ class ProbabilityGrid {
   Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const;
   Eigen::Vector2i min_cell() const { return {x0_, y0_}; }
   Eigen::Vector2i size() const { return {width_, height_}; }
+  // Heap bytes held.
+  std::size_t memory_bytes() const {
+    return log_odds_.capacity() * sizeof(float) + observed_.capacity() + last_update_.capacity() * sizeof(std::uint32_t) +
+           hit_sum_.capacity() * sizeof(Eigen::Vector2f) + hit_count_.capacity() * sizeof(std::uint16_t);
+  }
 
   // nav_msgs/OccupancyGrid: occupied (100) above p = 0.65, free (0) below
   // p = 0.35, unknown (-1) otherwise or unobserved.
