@@ -122,7 +122,7 @@ int slam_command(const SlamCommandOptions& o) {
       {"scan_graph_loop_edges", st.scan_graph.loop_edges}, {"scan_graph_rejected", st.scan_graph.rejected},
       {"scan_graph_unmatched", st.scan_graph.unmatched}, {"scan_graph_s", st.scan_graph.seconds},
       {"field_build_s", st.field_build_s}, {"local_match_s", st.local_match_s}, {"loop_search_s", st.loop_search_s},
-      {"optimize_s", st.optimize_s}, {"submap_mb", static_cast<double>(st.submap_bytes) / 1048576.0}, {"read_s", read_s},
+      {"optimize_s", st.optimize_s}, {"submap_mb", static_cast<double>(slam.submap_bytes()) / 1048576.0}, {"read_s", read_s},
       {"slam_s", slam_s}, {"finish_s", std::chrono::duration<double>(t2 - t_finish).count()}, {"log_span_s", span_s},
       {"real_time_factor", slam_s > 0 ? span_s / slam_s : 0.0}, {"scan_ms_median", quantile_ms(0.5)},
       {"scan_ms_p99", quantile_ms(0.99)}, {"scan_ms_max", sorted_ms.empty() ? 0.0 : sorted_ms.back()},

@@ -217,11 +217,14 @@ void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, cons
   if (options_.loop_closure && node % std::max(1, options_.loop_every_keyframes) == 0) try_loop_closure(node, rec.points);
   stats_.loop_search_s += seconds_since(t_loop);
   if (pending_loop_ && ++keyframes_since_optimize_ >= options_.optimize_every_keyframes) optimize();
-  // Memory held by the submaps, for the benchmark's accounting.
-  stats_.submap_bytes = 0;
+}
+
+std::size_t GraphSlam::submap_bytes() const {
+  std::size_t bytes = 0;
   for (const auto& sm : submaps_)
-    stats_.submap_bytes += (sm->grid ? sm->grid->memory_bytes() : 0) + (sm->fine ? sm->fine->memory_bytes() : 0) +
-                           (sm->coarse ? sm->coarse->memory_bytes() : 0);
+    bytes += (sm->grid ? sm->grid->memory_bytes() : 0) + (sm->fine ? sm->fine->memory_bytes() : 0) +
+             (sm->coarse ? sm->coarse->memory_bytes() : 0);
+  return bytes;
 }
 
 void GraphSlam::try_loop_closure(int node, const std::vector<Eigen::Vector2d>& points) {

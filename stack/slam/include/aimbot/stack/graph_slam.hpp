@@ -84,8 +84,6 @@ struct GraphSlamStats {
   // Where the time goes (s, steady clock): building matching fields, the
   // front end's scan-to-submap matches, loop-closure searches, optimizations.
   double field_build_s = 0.0, local_match_s = 0.0, loop_search_s = 0.0, optimize_s = 0.0;
-  // Heap bytes the submaps hold now (grids of active submaps, all fields).
-  std::size_t submap_bytes = 0;
   ScanGraphStats scan_graph;  // zero when refine_scan_graph is off
 };
 
@@ -109,6 +107,9 @@ class GraphSlam {
   // keyframe.
   hal::OccupancyGrid keyframe_map() const;
   const GraphSlamStats& stats() const { return stats_; }
+  // Heap bytes the submaps hold now (grids of active submaps, all fields),
+  // counted when asked (the benchmark's accounting, not the hot path).
+  std::size_t submap_bytes() const;
   hal::Pose2 current_pose() const { return last_pose_; }
 
  private:
