@@ -88,6 +88,9 @@ TEST(Cli, SlamCommandsRejectBadLogsAndRelations) {
   aimbot::test::write_file(dir + "/t.tum", "1.0 0 0 0 0 0 0 1\n2.0 1 0 0 0 0 0 1\n");
   aimbot::test::write_file(dir + "/r.txt", "1.0 2.0 1 0 0 0 0\n");
   expect_one_line_error(run("slam-eval " + dir + "/t.tum " + dir + "/r.txt", dir), {"r.txt", "line 1"});
+  expect_one_line_error(run("slam-eval " + dir + "/t.tum " + dir + "/r.txt --max-span-s -5", dir), {"--max-span-s"});
+  expect_one_line_error(run("slam-eval " + dir + "/t.tum " + dir + "/r.txt --min-span-s 9 --max-span-s 2", dir), {"--min-span-s"});
+  expect_one_line_error(run("slam-eval " + dir + "/t.tum " + dir + "/r.txt --min-span-s abc", dir), {"--min-span-s"});
   expect_one_line_error(run("slam " + dir + "/bad.clf --out " + dir + "/o --front-end magic", dir), {"--front-end"});
 }
 

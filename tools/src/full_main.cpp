@@ -150,6 +150,8 @@ int cmd_slam_eval(int argc, char** argv) {
   aimbot::tools::SlamEvalSpan span;
   if (a.flag("--min-span-s")) span.min_s = Args::bounded(a.need("--min-span-s"), "--min-span-s", 1e9);
   if (a.flag("--max-span-s")) span.max_s = Args::bounded(a.need("--max-span-s"), "--max-span-s", 1e9);
+  if (span.min_s < 0.0 || span.max_s < span.min_s)
+    throw InputError("command line: want 0 <= --min-span-s <= --max-span-s (seconds between a relation's stamps)");
   return aimbot::tools::slam_eval_command(a.positional[0], a.positional[1], span);
 }
 
