@@ -24,6 +24,15 @@ double angular_step(const std::vector<Eigen::Vector2d>& points, double resolutio
   return std::acos(std::max(-1.0, 1.0 - resolution_m * resolution_m / (2.0 * max_range * max_range)));
 }
 
+// floor(v) as an int for |v| up to 1e9 (clamped beyond: a pose gone wild
+// reads empty cells, never overflows): truncation of a shifted positive
+// value, which compiles to one conversion where std::floor without SSE4.1
+// is a dozen instructions, and this runs per point and rotation.
+inline int cell_floor(double v) {
+  constexpr double kShift = 1073741824.0;  // 2^30
+  return static_cast<int>(static_cast<long long>(std::clamp(v, -1e9, 1e9) + kShift) - 1073741824LL);
+}
+
 // Exhaustive search: for each rotation, integer cell offsets in a square.
 // Keeps the `keep` best candidates.
 std::vector<Candidate> search(const SubmapField& f, const std::vector<Eigen::Vector2d>& points,
@@ -35,20 +44,29 @@ std::vector<Candidate> search(const SubmapField& f, const std::vector<Eigen::Vec
   const int steps = std::max(0, static_cast<int>(std::ceil(angular_rad / step_rad)));
   std::vector<Candidate> best;
   std::vector<float> scores(static_cast<std::size_t>(side) * side);
-  std::vector<Eigen::Vector2i> cells(points.size());
+  std::vector<Eigen::Vector3i> cells;  // x, y, points in the cell
+  cells.reserve(points.size());
   const double inv_n = 1.0 / static_cast<double>(points.size());
+  const double inv_res = 1.0 / res;
   for (int a = -steps; a <= steps; ++a) {
     const double th = centre.yaw_rad + a * step_rad;
     const double c = std::cos(th), s = std::sin(th);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const double x = c * points[i].x() - s * points[i].y() + centre.x_m;
-      const double y = s * points[i].x() + c * points[i].y() + centre.y_m;
-      cells[i] = Eigen::Vector2i(static_cast<int>(std::floor(x / res)), static_cast<int>(std::floor(y / res)));
+    cells.clear();
+    for (const Eigen::Vector2d& p : points) {
+      const double x = c * p.x() - s * p.y() + centre.x_m;
+      const double y = s * p.x() + c * p.y() + centre.y_m;
+      const int cx = cell_floor(x * inv_res), cy = cell_floor(y * inv_res);
+      // Points come in bearing order, so points sharing a cell (several per
+      // cell on a coarse field) are neighbours: one window sum per cell,
+      // weighted, gives the same score for a fraction of the work.
+      if (!cells.empty() && cells.back().x() == cx && cells.back().y() == cy) ++cells.back().z();
+      else cells.emplace_back(cx, cy, 1);
     }
     std::fill(scores.begin(), scores.end(), 0.0f);
-    for (const Eigen::Vector2i& cell : cells)
+    for (const Eigen::Vector3i& cell : cells)
       for (int ky = -n; ky <= n; ++ky)
-        f.accumulate_row(cell.x() - n, cell.y() + ky, side, &scores[static_cast<std::size_t>(ky + n) * side]);
+        f.accumulate_row(cell.x() - n, cell.y() + ky, side, &scores[static_cast<std::size_t>(ky + n) * side],
+                         static_cast<float>(cell.z()));
     // Per rotation, not per cell: the angle terms (wrap_angle is a libm
     // remainder) and, with no preference for the prediction, the penalty.
     const double yaw = wrap_angle(th);

@@ -80,12 +80,13 @@ PoseGraphResult PoseGraph::optimize(const PoseGraphOptions& o) {
   }
   double lambda = o.initial_lambda;
   double current = result.initial_chi2;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
   bool pattern_analyzed = false;
   for (int it = 0; it < o.max_iterations; ++it) {
     result.iterations = it + 1;
     std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(edges_.size() * 36 + static_cast<std::size_t>(free_count) * 3);
+    // The lower triangle only: the solver reads no more (half the triplets).
+    triplets.reserve(edges_.size() * 21 + static_cast<std::size_t>(free_count) * 3);  // + the diagonal
     Eigen::VectorXd b = Eigen::VectorXd::Zero(3 * free_count);
     for (const PoseGraphEdge& e : edges_) {
       const Linearized l = linearize(poses_[static_cast<std::size_t>(e.from)], poses_[static_cast<std::size_t>(e.to)], e.measurement);
@@ -98,27 +99,32 @@ PoseGraphResult PoseGraph::optimize(const PoseGraphOptions& o) {
         if (v[a] < 0) continue;
         b.segment<3>(3 * v[a]) += J[a]->transpose() * info * l.e;
         for (int c = 0; c < 2; ++c) {
-          if (v[c] < 0) continue;
+          if (v[c] < 0 || v[c] > v[a]) continue;
           const Eigen::Matrix3d H = J[a]->transpose() * info * *J[c];
           for (int r = 0; r < 3; ++r)
-            for (int k = 0; k < 3; ++k) triplets.emplace_back(3 * v[a] + r, 3 * v[c] + k, H(r, k));
+            for (int k = 0; k < (v[c] == v[a] ? r + 1 : 3); ++k) triplets.emplace_back(3 * v[a] + r, 3 * v[c] + k, H(r, k));
         }
       }
     }
     // Levenberg-Marquardt damping on the diagonal (plus a tiny floor so nodes
     // that only see robust-downweighted edges stay solvable).
+    // Every diagonal entry in the pattern, so the damping below writes in
+    // place (coeffRef never inserts, the pointers stay valid).
+    for (int k = 0; k < 3 * free_count; ++k) triplets.emplace_back(k, k, 0.0);
     Eigen::SparseMatrix<double> H(3 * free_count, 3 * free_count);
     H.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::VectorXd diag = H.diagonal();
+    const Eigen::VectorXd diag = H.diagonal();
+    std::vector<double*> diag_entry(static_cast<std::size_t>(3 * free_count));
+    for (int k = 0; k < 3 * free_count; ++k) diag_entry[static_cast<std::size_t>(k)] = &H.coeffRef(k, k);
     bool improved = false;
     for (int attempt = 0; attempt < 8 && !improved; ++attempt) {
-      Eigen::SparseMatrix<double> Hd = H;
-      for (int k = 0; k < 3 * free_count; ++k) Hd.coeffRef(k, k) += lambda * std::max(diag[k], 1e-9) + 1e-12;
+      for (int k = 0; k < 3 * free_count; ++k)
+        *diag_entry[static_cast<std::size_t>(k)] = diag[k] + lambda * std::max(diag[k], 1e-9) + 1e-12;
       if (!pattern_analyzed) {
-        solver.analyzePattern(Hd);
+        solver.analyzePattern(H);
         pattern_analyzed = true;
       }
-      solver.factorize(Hd);
+      solver.factorize(H);
       if (solver.info() != Eigen::Success) {
         lambda *= 10.0;
         continue;

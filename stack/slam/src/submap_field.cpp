@@ -145,7 +145,7 @@ SubmapField SubmapField::max_pooled(int factor) const {
   return c;
 }
 
-void SubmapField::accumulate_row_tiled(int ix0, int iy, int count, float* out) const {
+void SubmapField::accumulate_row_tiled(int ix0, int iy, int count, float* out, float weight) const {
   const int y = iy - y0_;
   if (y < 0 || y >= height_) return;
   const int base = ix0 - x0_;
@@ -161,9 +161,13 @@ void SubmapField::accumulate_row_tiled(int ix0, int iy, int count, float* out) c
       x = tile_end;
       continue;
     }
-    const float* src = &likelihood_[static_cast<std::size_t>(t) * kTileArea + static_cast<std::size_t>(row_offset)];
+    // One contiguous run per tile (vectorised).
+    const float* src = &likelihood_[static_cast<std::size_t>(t) * kTileArea + static_cast<std::size_t>(row_offset) +
+                                    (x - tx * kTileCells)];
     float* dst = out + (static_cast<int>(x) - base);
-    for (; x < tile_end; ++x) *dst++ += src[x % kTileCells];
+    const unsigned run = tile_end - x;
+    for (unsigned k = 0; k < run; ++k) dst[k] += weight * src[k];
+    x = tile_end;
   }
 }
 

@@ -48,17 +48,18 @@ class SubmapField {
     if (t < 0) return 0.0f;
     return likelihood_[static_cast<std::size_t>(t) * kTileArea + in_tile(ix - x0_, iy - y0_)];
   }
-  // out[k] += at(ix0 + k, iy) for k in [0, count): the correlative search's
-  // inner loop, skipping absent tiles.
-  void accumulate_row(int ix0, int iy, int count, float* out) const {
-    if (!dense_) return accumulate_row_tiled(ix0, iy, count, out);
+  // out[k] += weight * at(ix0 + k, iy) for k in [0, count): the correlative
+  // search's inner loop (weight: how many points fell in the cell), skipping
+  // absent tiles.
+  void accumulate_row(int ix0, int iy, int count, float* out, float weight = 1.0f) const {
+    if (!dense_) return accumulate_row_tiled(ix0, iy, count, out, weight);
     // Inline: the wide search calls this per point and row.
     const int y = iy - y0_;
     if (y < 0 || y >= height_) return;
     const int base = ix0 - x0_;
     const int x_end = base + count < width_ ? base + count : width_;
     const float* row = &likelihood_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_)];
-    for (int x = base > 0 ? base : 0; x < x_end; ++x) out[x - base] += row[x];
+    for (int x = base > 0 ? base : 0; x < x_end; ++x) out[x - base] += weight * row[x];
   }
   // Bilinear distance (m) between cell-centre distances (from the
   // likelihood) and its gradient; max distance where there is no surface.
@@ -99,7 +100,7 @@ class SubmapField {
   // Index of the tile holding local cell (x, y), created (filled with
   // `fill`) when absent.
   std::int32_t tile_for(int x, int y, float fill);
-  void accumulate_row_tiled(int ix0, int iy, int count, float* out) const;
+  void accumulate_row_tiled(int ix0, int iy, int count, float* out, float weight) const;
 
   double resolution_m_ = 0.05;
   double sigma_m_ = 0.05;
