@@ -7,6 +7,7 @@ add_library(aimbot_stack_slam
   src/correlative_matcher.cpp
   src/graph_slam.cpp
   src/graph_slam_outputs.cpp
+  src/graph_slam_relocalize.cpp
   src/scan_graph.cpp
 )
 target_include_directories(aimbot_stack_slam PUBLIC include)

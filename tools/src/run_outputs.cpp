@@ -67,6 +67,12 @@ hal::OccupancyGrid score_slam(const stack::robot::RobotProgram& program, const O
   r.set("slam_loop_closures", static_cast<double>(p.slam().stats().loop_closures));
   r.set("slam_loop_searches", static_cast<double>(p.slam().stats().loop_searches));
   r.set("slam_loop_rejected", static_cast<double>(p.slam().stats().loop_rejected));
+  // Lost and found: the scans it did not place are not in its trajectory,
+  // so the ATE above scores where it said it knew where it was.
+  r.set("slam_lost_events", static_cast<double>(p.slam().stats().lost_events));
+  r.set("slam_lost_scans", static_cast<double>(p.slam().stats().lost_scans));
+  r.set("slam_relocalizations", static_cast<double>(p.slam().stats().relocalizations));
+  r.set("slam_lost_at_end", p.slam().lost() ? 1.0 : 0.0);
   r.set("ekf_magnetometer_rejected", p.ekf().counters().magnetometer_rejected);
   layers.push_back({"SLAM: scan matcher + EKF + graph (aligned)", eval::transform(ate.T_ref_est, est), {30, 60, 220}});
   eval::render_map_png(map, {{"SLAM trajectory (map frame)", est, {30, 60, 220}}}, rec.out_dir + "/slam_map.png");

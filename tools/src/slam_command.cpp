@@ -117,7 +117,9 @@ int slam_command(const SlamCommandOptions& o) {
   const nlohmann::ordered_json timing = {
       {"log", o.log_path}, {"scans", st.scans}, {"skipped_scans", st.skipped_scans}, {"keyframes", st.keyframes},
       {"submaps", st.submaps}, {"local_fallbacks", st.local_fallbacks}, {"loop_searches", st.loop_searches},
-      {"loop_closures", st.loop_closures}, {"optimizations", st.optimizations},
+      {"loop_closures", st.loop_closures}, {"optimizations", st.optimizations}, {"optimize_iterations", st.optimize_iterations},
+      {"lost_events", st.lost_events}, {"lost_scans", st.lost_scans}, {"relocalizations", st.relocalizations},
+      {"relocalize_s", st.relocalize_s},
       {"scan_graph_edges", st.scan_graph.sequential_edges + st.scan_graph.loop_edges},
       {"scan_graph_loop_edges", st.scan_graph.loop_edges}, {"scan_graph_rejected", st.scan_graph.rejected},
       {"scan_graph_unmatched", st.scan_graph.unmatched}, {"scan_graph_s", st.scan_graph.seconds},

@@ -22,6 +22,8 @@ GraphSlamOptions MappingPipelineOptions::default_slam_options() {
   // ties consecutive submaps together, and re-matching them adds only their
   // discretisation error.
   o.loop_min_node_gap = 3 * o.keyframes_per_submap;
+  // Live, a kidnapped robot must notice (graph_slam.hpp, lost and found).
+  o.lost_after_failed_matches = 3;
   return o;
 }
 

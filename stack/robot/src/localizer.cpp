@@ -1,5 +1,7 @@
 #include "aimbot/stack/robot/localizer.hpp"
 
+#include <limits>
+
 #include <Eigen/Eigenvalues>
 
 #include "aimbot/hal/error.hpp"
@@ -74,6 +76,7 @@ void Localizer::add_scan(const hal::LaserScan& scan) {
   // This scan's pose in the map against the wheel odometry at the scan.
   if (options_.mode == LocalizationMode::kSlam) {
     T_map_odom_ = compose(pipeline_->slam().current_pose(), inverse(wheel_));
+    localized_ = converged_ = !pipeline_->slam().lost();
     return;
   }
   if (amcl_) {
@@ -116,6 +119,15 @@ void Localizer::add_scan(const hal::LaserScan& scan) {
       refinement_misses_ = disagreements_ = 0;
     }
   }
+}
+
+hal::Stamp Localizer::vouched_until_s() const {
+  if (options_.mode != LocalizationMode::kSlam) return std::numeric_limits<double>::infinity();
+  return pipeline_->slam().last_fit_s();
+}
+
+void Localizer::check_soon() {
+  if (options_.mode == LocalizationMode::kSlam) pipeline_->slam().check_next_scan();
 }
 
 void Localizer::finish() {

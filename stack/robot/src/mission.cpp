@@ -24,6 +24,7 @@ void read_mission_options(const io::CheckedYaml& y, MissionOptions& o) {
   o.scan = y.boolean("scan", o.scan);
   if (y.has("scan_plan")) planning::read_plan_config(y.child("scan_plan"), o.scan_plan);
   o.settle_s = y.number("settle_s", o.settle_s, 0.0, 60.0);
+  o.lost_timeout_s = y.number("lost_timeout_s", o.lost_timeout_s, 1.0, 1e6);
 }
 
 Mission::Mission(const MissionOptions& options) : options_(options), explorer_(options.exploration) {
@@ -76,6 +77,7 @@ void Mission::step(RobotProgram& robot) {
       break;
     case MissionPhase::kExplore: {
       if (explore_started_s_ < 0.0) explore_started_s_ = now;
+      if (!check_localized(robot, now)) break;
       if (!robot.global_costmap().has_map()) break;
       exploration::ExplorerInput in;
       in.now = now;
@@ -114,11 +116,29 @@ void Mission::step(RobotProgram& robot) {
       }
       break;
     case MissionPhase::kTour:
+      if (!check_localized(robot, now)) break;
       if (robot.scan_tour_done()) enter(MissionPhase::kDone, now);
       break;
     case MissionPhase::kDone:
     case MissionPhase::kFailed: break;
   }
+}
+
+bool Mission::check_localized(RobotProgram& robot, hal::Stamp now) {
+  if (robot.localized()) {
+    lost_since_s_ = -1.0;
+    return true;
+  }
+  // The navigator has stopped the base (and turns it, which helps SLAM find
+  // its place again); the mission waits, issuing nothing.
+  if (lost_since_s_ < 0.0) lost_since_s_ = now;
+  if (now - lost_since_s_ > options_.lost_timeout_s) {
+    robot.cancel_navigation();
+    failure_ = "localization lost for " + std::to_string(static_cast<int>(options_.lost_timeout_s)) +
+               " s (kidnapped, or the map no longer fits the scans): stopped where it is";
+    enter(MissionPhase::kFailed, now);
+  }
+  return false;
 }
 
 }  // namespace aimbot::stack::robot

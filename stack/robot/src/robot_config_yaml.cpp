@@ -45,6 +45,7 @@ void read_robot_config(const io::CheckedYaml& y, RobotConfig& c, bool* has_initi
   c.sensor_timeout_s = y.number("sensor_timeout_s", c.sensor_timeout_s, 0.01, 60.0);
   c.navigation_tilt_rad = y.number("navigation_tilt_deg", c.navigation_tilt_rad / kDeg, -90.0, 90.0) * kDeg;
   c.map_padding_m = y.number("map_padding_m", c.map_padding_m, 0.0, 100.0);
+  c.lost_turn_rate_radps = y.number("lost_turn_rate_deg_s", c.lost_turn_rate_radps / kDeg, 0.0, 90.0) * kDeg;
   c.look_ahead_m = y.number("look_ahead_m", c.look_ahead_m, 0.0, 20.0);
   c.look_ahead_max_pan_rad = y.number("look_ahead_max_pan_deg", c.look_ahead_max_pan_rad / kDeg, 0.0, 180.0) * kDeg;
 }

@@ -148,6 +148,7 @@ void RobotProgram::read_sensors() {
     last_scan_ = scan;
     localizer_.add_scan(*scan);
     if (log_) log_->scan(*scan);
+    commit_held_shot();
     // The costmaps serve the robot's own driving only.
     if (config_.drive) {
       const hal::Pose2 T_odom_base = localizer_.T_odom_base();
@@ -168,17 +169,38 @@ void RobotProgram::read_sensors() {
       }
       const bool wanted = config_.scans.mode == ScanSaving::kEveryFrame ||
                           (config_.scans.mode == ScanSaving::kRequested && capture_requested_ && frame->stamp >= capture_requested_at_s_);
-      if (wanted) {
-        save_scan(*frame);
-        capture_requested_ = false;
+      if (wanted && !held_shot_) {
+        if (localizer_.vouched_until_s() >= frame->stamp) {
+          save_scan(*frame, T_map_camera(*frame));
+          capture_requested_ = false;
+        } else {
+          held_shot_ = HeldShot{*frame, T_map_camera(*frame)};
+          localizer_.check_soon();
+        }
       }
     }
 }
 
-void RobotProgram::save_scan(const hal::RgbdFrame& frame) {
+Eigen::Isometry3d RobotProgram::T_map_camera(const hal::RgbdFrame& frame) const {
   Eigen::Isometry3d T_footprint_base = Eigen::Isometry3d::Identity();
   T_footprint_base.translation().z() = robot_.base_link_height_m;
-  const Eigen::Isometry3d T_map_camera = T_3d(localizer_.T_map_base()) * T_footprint_base * frame.T_base_camera;
+  return T_3d(localizer_.T_map_base()) * T_footprint_base * frame.T_base_camera;
+}
+
+void RobotProgram::commit_held_shot() {
+  if (!held_shot_) return;
+  if (!localizer_.localized()) {
+    // Carried away before a scan vouched for it: the shot's pose is wrong.
+    held_shot_.reset();
+    return;
+  }
+  if (localizer_.vouched_until_s() < held_shot_->frame.stamp) return;
+  save_scan(held_shot_->frame, held_shot_->T_map_camera);
+  held_shot_.reset();
+  capture_requested_ = false;
+}
+
+void RobotProgram::save_scan(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_map_camera) {
   io::write_scan(config_.scans.folder, config_.scans.epoch_unix_s + frame.stamp, rgbd_to_cloud(frame, 1, config_.scans.depth_smoothing),
                  T_map_camera);
   ++scans_saved_;
@@ -209,7 +231,9 @@ void RobotProgram::control() {
     navigate_to({{here.x_m, here.y_m, here.yaw_rad + 2.0 * M_PI / 3.0}, true});
   }
   if (mission_) mission_->step(*this);
-  if (tour_ && !tour_->done()) tour_->step(*this);
+  // Lost: no shot (it would carry a pose the robot does not know); the tour
+  // goes on when the localizer finds its place again.
+  if (tour_ && !tour_->done() && localizer_.localized()) tour_->step(*this);
   maybe_checkpoint();
   navigation::NavInput in;
   in.now = now;
@@ -222,6 +246,8 @@ void RobotProgram::control() {
   in.local_inflated = &local_.inflated();
   in.global_static = global_.has_map() ? &global_.static_layer() : nullptr;
   command_ = navigator_.step(in);
+  if (localizer_.mode() == LocalizationMode::kSlam && !localizer_.localized() && navigator_.status() != navigation::NavStatus::kActive)
+    command_ = {0.0, config_.lost_turn_rate_radps};
   if (navigator_.wants_costmaps_cleared()) {
     local_.clear_obstacles();
     global_.clear_obstacles();

@@ -6,29 +6,10 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "graph_slam_submap.hpp"
+
 namespace aimbot::stack {
 
-struct GraphSlam::Submap {
-  int anchor = 0;  // node whose frame the grid lives in
-  // The log-odds grid, while scans are inserted; a finished submap keeps its
-  // matching fields only (loop closure needs nothing else), so memory grows
-  // with the surfaces mapped rather than with the area every submap swept.
-  std::unique_ptr<ProbabilityGrid> grid;
-  int keyframes = 0;
-  bool finished = false;
-  std::vector<int> nodes;
-  Eigen::Vector2d centre_sum = Eigen::Vector2d::Zero();  // of node positions in the anchor frame
-  std::unique_ptr<SubmapField> fine, coarse;
-  bool dirty = true;
-  explicit Submap(double res) : grid(std::make_unique<ProbabilityGrid>(res)) {}
-  // Fine and max-pooled fields, rebuilt after the grid changed.
-  void update_fields(double sigma) {
-    if (!dirty && fine) return;
-    fine = std::make_unique<SubmapField>(*grid, sigma);
-    coarse = std::make_unique<SubmapField>(fine->max_pooled(4));
-    dirty = false;
-  }
-};
 
 namespace {
 
@@ -123,30 +104,67 @@ void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_la
   };
   const bool moved_enough = last_keyframe_ < 0 || moved(node_pose(last_keyframe_), options_.keyframe_distance_m,
                                                         options_.keyframe_angle_rad);
-  const bool match_now = moved_enough || !last_matched_ ||
-                         moved(*last_matched_, options_.match_distance_m, options_.match_angle_rad);
+  bool match_now = moved_enough || !last_matched_ || moved(*last_matched_, options_.match_distance_m, options_.match_angle_rad);
+  bool keyframe = moved_enough;
   const std::vector<Eigen::Vector2d> match_points = thin(rec.points, options_.resolution_m);
-  if (options_.local_matching && !active_.empty() && match_now) {
-    matched = active_.front();
-    Submap& sm = *submaps_[static_cast<std::size_t>(matched)];
-    const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
-    const auto t_field = std::chrono::steady_clock::now();
-    sm.update_fields(options_.likelihood_sigma_m);
-    const auto t_match = std::chrono::steady_clock::now();
-    stats_.field_build_s += std::chrono::duration<double>(t_match - t_field).count();
-    local = match_scan_wide(*sm.fine, *sm.coarse, match_points, between(T_map_anchor, predicted), options_.local_window,
-                            options_.local_candidates, options_.local_translation_weight, options_.local_rotation_weight,
-                            options_.local_prior_info);
-    stats_.local_match_s += seconds_since(t_match);
-    if (local.ok && local.score >= options_.min_local_score) T_map_scan = compose(T_map_anchor, local.pose);
-    else { ++stats_.local_fallbacks; local.ok = false; }
+  if (lost_) {
+    const std::optional<Relocalization> found = try_relocalize(match_points, predicted, scan.stamp);
+    if (!found) {
+      // Dead reckoning; the scan enters neither the map nor the trajectory.
+      ++stats_.lost_scans;
+      if (!scans_.empty()) last_increment_ = between(last_pose_, predicted);
+      last_pose_ = predicted;
+      if (odom) last_odom_ = odom;
+      return;
+    }
+    T_map_scan = found->T_map_scan;
+    local = found->match;
+    matched = found->submap;
+    keyframe = match_now = skip_odometry_edge_ = true;
+  } else if (options_.local_matching && !active_.empty()) {
+    // A robot standing still is matched too, now and then, only to check
+    // that the map still fits (a robot carried away while it stood).
+    const bool verify = !match_now && options_.lost_after_failed_matches > 0 &&
+                        scan.stamp - last_match_stamp_s_ >= options_.verify_period_s;
+    if (match_now || verify) {
+      matched = active_.front();
+      const hal::Pose2 T_map_anchor = node_pose(submaps_[static_cast<std::size_t>(matched)]->anchor);
+      local = match_local(matched, match_points, predicted);
+      last_match_stamp_s_ = scan.stamp;
+      if (local.ok && local.score >= options_.min_local_score) {
+        if (match_now) T_map_scan = compose(T_map_anchor, local.pose);
+        failed_matches_ = 0;
+        scans_before_doubt_ = scans_.size() + 1;
+        last_fit_s_ = scan.stamp;
+      } else {
+        ++stats_.local_fallbacks;
+        local.ok = false;
+        // A scan that fits badly because it sees new ground keeps the
+        // prediction (and is a keyframe when due). One that puts walls where
+        // the map has seen open floor contradicts it: no keyframe (it would
+        // write the misfit into the submaps), and several in a row: lost.
+        const bool contradicts = options_.lost_after_failed_matches > 0 &&
+                                 contradiction(matched, match_points, predicted) >= options_.lost_min_contradiction;
+        if (!contradicts) failed_matches_ = 0;
+        else keyframe = false;
+        if (contradicts && ++failed_matches_ >= options_.lost_after_failed_matches) {
+          become_lost();
+          last_pose_ = predicted;
+          if (odom) last_odom_ = odom;
+          return;
+        }
+      }
+      if (!match_now) matched = -1;
+    }
   }
   if (match_now) last_matched_ = T_map_scan;
   if (!scans_.empty()) last_increment_ = between(last_pose_, T_map_scan);
   last_pose_ = T_map_scan;
   if (odom) last_odom_ = odom;
 
-  if (moved_enough) {
+  if (keyframe) {
+    scans_before_doubt_ = scans_.size() + 1;
+    last_fit_s_ = scan.stamp;
     add_keyframe(rec, T_map_scan, local, matched);
     if (odom) keyframe_odom_.back() = *odom;
   } else {
@@ -160,6 +178,48 @@ void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_la
   last_pose_ = compose(node_pose(r.keyframe), r.T_key_scan);
 }
 
+double GraphSlam::contradiction(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& T_map_scan) const {
+  const Submap& sm = *submaps_[static_cast<std::size_t>(submap)];
+  if (!sm.grid || !sm.fine || points.empty()) return 0.0;
+  const hal::Pose2 T = between(node_pose(sm.anchor), T_map_scan);
+  constexpr float kFreeLogOdds = -0.619f;  // p < 0.35, as to_occupancy_grid's free
+  std::size_t against = 0;
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2i c = sm.grid->cell_of(apply(T, p));
+    // Seen free, and no surface within the field's reach (a point just off
+    // a wall is a small misalignment, not a contradiction).
+    if (sm.grid->observed(c.x(), c.y()) && sm.grid->log_odds(c.x(), c.y()) < kFreeLogOdds && sm.fine->at(c.x(), c.y()) <= 0.0f)
+      ++against;
+  }
+  return static_cast<double>(against) / static_cast<double>(points.size());
+}
+
+MatchResult GraphSlam::match_local(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& predicted) {
+  Submap& sm = *submaps_[static_cast<std::size_t>(submap)];
+  const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
+  const auto t_field = std::chrono::steady_clock::now();
+  sm.update_fields(options_.likelihood_sigma_m);
+  const auto t_match = std::chrono::steady_clock::now();
+  stats_.field_build_s += std::chrono::duration<double>(t_match - t_field).count();
+  const MatchResult m = match_scan_wide(*sm.fine, *sm.coarse, points, between(T_map_anchor, predicted), options_.local_window,
+                                        options_.local_candidates, options_.local_translation_weight,
+                                        options_.local_rotation_weight, options_.local_prior_info);
+  stats_.local_match_s += seconds_since(t_match);
+  return m;
+}
+
+void GraphSlam::become_lost() {
+  lost_ = true;
+  ++stats_.lost_events;
+  relocalize_candidate_.reset();
+  last_relocalize_s_ = -1e18;
+  // The scans since the last one that fitted carry poses it cannot stand
+  // behind (the odometry's, across a jump it did not see): withdrawn, with
+  // this one. None of them is a keyframe (a failed match makes none).
+  stats_.lost_scans += scans_.size() - std::min(scans_.size(), scans_before_doubt_) + 1;
+  if (scans_before_doubt_ < scans_.size()) scans_.resize(scans_before_doubt_);
+}
+
 void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, const MatchResult& local, int matched) {
   const int node = graph_.add_node(T_map_scan);
   ++stats_.keyframes;
@@ -168,7 +228,7 @@ void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, cons
     const Submap& sm = *submaps_[static_cast<std::size_t>(matched)];
     graph_.add_edge({sm.anchor, node, local.pose, local.information, false});
   }
-  if (last_keyframe_ >= 0 && last_odom_) {
+  if (last_keyframe_ >= 0 && last_odom_ && !skip_odometry_edge_) {
     // Odometry edge between consecutive keyframes (prior over the motion).
     const hal::Pose2 z = between(keyframe_odom_[static_cast<std::size_t>(last_keyframe_)], *last_odom_);
     const double dist = std::hypot(z.x_m, z.y_m);
@@ -180,6 +240,7 @@ void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, cons
     graph_.add_edge({last_keyframe_, node, between(node_pose(last_keyframe_), T_map_scan),
                      diagonal_information(1.0, 1.0), false});
   }
+  skip_odometry_edge_ = false;
   last_keyframe_ = node;
   rec.keyframe = node;
   rec.T_key_scan = hal::Pose2{};
@@ -205,18 +266,22 @@ void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, cons
     sm.dirty = true;
   }
   if (submaps_[static_cast<std::size_t>(active_.front())]->keyframes >= options_.keyframes_per_submap) {
-    Submap& done = *submaps_[static_cast<std::size_t>(active_.front())];
-    done.finished = true;
-    const auto t_field = std::chrono::steady_clock::now();
-    done.update_fields(options_.likelihood_sigma_m);
-    done.grid.reset();
-    stats_.field_build_s += seconds_since(t_field);
+    finish_submap(active_.front());
     active_.erase(active_.begin());
   }
   const auto t_loop = std::chrono::steady_clock::now();
   if (options_.loop_closure && node % std::max(1, options_.loop_every_keyframes) == 0) try_loop_closure(node, rec.points);
   stats_.loop_search_s += seconds_since(t_loop);
   if (pending_loop_ && ++keyframes_since_optimize_ >= options_.optimize_every_keyframes) optimize();
+}
+
+void GraphSlam::finish_submap(int index) {
+  Submap& done = *submaps_[static_cast<std::size_t>(index)];
+  done.finished = true;
+  const auto t_field = std::chrono::steady_clock::now();
+  done.update_fields(options_.likelihood_sigma_m);
+  done.grid.reset();
+  stats_.field_build_s += seconds_since(t_field);
 }
 
 std::size_t GraphSlam::submap_bytes() const {
@@ -267,7 +332,7 @@ void GraphSlam::optimize() {
   const auto t0 = std::chrono::steady_clock::now();
   PoseGraphOptions o;
   o.max_iterations = 20;
-  graph_.optimize(o);
+  stats_.optimize_iterations += static_cast<std::size_t>(graph_.optimize(o).iterations);
   stats_.optimize_s += seconds_since(t0);
   ++stats_.optimizations;
   pending_loop_ = false;

@@ -37,6 +37,7 @@ class MappingPipeline {
 
   hal::Pose2 fused_pose() const { return ekf_.pose(); }
   const GraphSlam& slam() const { return slam_; }
+  GraphSlam& slam() { return slam_; }
   const PoseEkf& ekf() const { return ekf_; }
 
  private:

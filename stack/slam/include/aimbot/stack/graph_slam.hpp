@@ -70,6 +70,35 @@ struct GraphSlamOptions {
   int loop_min_node_gap = 1;  // keyframes between a submap's last node and the query
   int optimize_every_keyframes = 10;  // after a new loop edge
   double map_resolution_m = 0.05;
+  // Lost and found (a kidnapping, a map the scans no longer fit): after
+  // `lost_after_failed_matches` consecutive failed scan-to-submap matches
+  // (0: never) whose points, at least `lost_min_contradiction` of them, lie
+  // on cells the submap has seen free with no surface near (a scan of new
+  // ground fails to match without contradicting anything) the robot is lost. While lost, scans enter neither the map
+  // nor the trajectory, and every `relocalize_period_s` the scan is searched
+  // in every submap (`relocalize_window` around its centre, all headings).
+  // A best match of at least `relocalize_min_score` that the next
+  // `relocalize_confirmations` searches confirm, each where odometry says
+  // the robot went since (the navigator turns a lost robot), over views
+  // spanning `relocalize_view_change_m` or `_rad`, ends it: the active
+  // submaps are finished and the next keyframe is tied to the matched
+  // submap only (odometry did not see the jump).
+  // Off by default: on logs whose odometry jumps past the local window
+  // (MIT CSAIL) the front end fails without a kidnapping, and the global
+  // search is slow there; the robot program's pipeline turns it on
+  // (mapping_pipeline.cpp), where the prediction is the EKF's.
+  int lost_after_failed_matches = 0;
+  double lost_min_contradiction = 0.25;
+  // A robot standing still is matched this often to check the map still
+  // fits (the result only counts failures; the pose is left alone).
+  double verify_period_s = 0.2;
+  bool relocalize = true;
+  SearchWindow relocalize_window{4.0, 3.2, 0.0};
+  double relocalize_min_score = 0.8;
+  int relocalize_confirmations = 2;
+  double relocalize_view_change_m = 0.5, relocalize_view_change_rad = 1.2;
+  double relocalize_period_s = 0.5;
+  double relocalize_agreement_m = 0.15, relocalize_agreement_rad = 0.1;
   // After the last scan: every scan a node, raw scans matched pairwise
   // (scan_graph.hpp) and the graph optimized from the submap solution.
   // Keeps a copy of every scan until then.
@@ -80,10 +109,12 @@ struct GraphSlamOptions {
 struct GraphSlamStats {
   std::size_t scans = 0, skipped_scans = 0, keyframes = 0, submaps = 0;
   std::size_t local_fallbacks = 0, loop_searches = 0, loop_closures = 0, loop_rejected = 0, optimizations = 0;
+  std::size_t optimize_iterations = 0;  // Levenberg-Marquardt iterations over all optimizations
   std::size_t grid_refused = 0;  // keyframe insertions a submap refused (a pose gone wild)
+  std::size_t lost_events = 0, lost_scans = 0, relocalize_searches = 0, relocalizations = 0;
   // Where the time goes (s, steady clock): building matching fields, the
   // front end's scan-to-submap matches, loop-closure searches, optimizations.
-  double field_build_s = 0.0, local_match_s = 0.0, loop_search_s = 0.0, optimize_s = 0.0;
+  double field_build_s = 0.0, local_match_s = 0.0, loop_search_s = 0.0, optimize_s = 0.0, relocalize_s = 0.0;
   ScanGraphStats scan_graph;  // zero when refine_scan_graph is off
 };
 
@@ -110,7 +141,16 @@ class GraphSlam {
   // Heap bytes the submaps hold now (grids of active submaps, all fields),
   // counted when asked (the benchmark's accounting, not the hot path).
   std::size_t submap_bytes() const;
+  // While lost (see GraphSlamOptions), odometry's dead reckoning from the
+  // last matched pose: a guess, not an estimate.
   hal::Pose2 current_pose() const { return last_pose_; }
+  bool lost() const { return lost_; }
+  // Stamp of the newest scan that fitted the map (matched, or a keyframe
+  // placed before there was a map to match): poses up to it are vouched for.
+  hal::Stamp last_fit_s() const { return last_fit_s_; }
+  // Match the next scan even if the robot stands (a caller is about to rely
+  // on the pose: a camera shot).
+  void check_next_scan() { last_match_stamp_s_ = -1e18; }
 
  private:
   struct Submap;
@@ -126,6 +166,23 @@ class GraphSlam {
   hal::Pose2 scan_pose(std::size_t k) const;
   void add_keyframe(ScanRecord& record, const hal::Pose2& T_map_scan, const MatchResult& local, int matched_submap);
   void try_loop_closure(int node, const std::vector<Eigen::Vector2d>& points_base);
+  struct Relocalization {
+    int submap = -1;
+    MatchResult match;       // in the submap's anchor frame
+    hal::Pose2 T_map_scan;
+    hal::Pose2 predicted;    // dead reckoning when it was found
+  };
+  // The best match over every submap, or none above the score.
+  std::optional<Relocalization> search_everywhere(const std::vector<Eigen::Vector2d>& points, const hal::Pose2& predicted);
+  // While lost: a confirmed relocalization (the active submaps then finished).
+  std::optional<Relocalization> try_relocalize(const std::vector<Eigen::Vector2d>& points, const hal::Pose2& predicted,
+                                               hal::Stamp stamp);
+  void finish_submap(int index);
+  MatchResult match_local(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& predicted);
+  void become_lost();
+  // Fraction of `points` (base frame) at T_map_scan on cells the submap has
+  // seen free, away from every surface.
+  double contradiction(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& T_map_scan) const;
   void optimize();
   hal::Pose2 node_pose(int node) const { return graph_.poses()[static_cast<std::size_t>(node)]; }
 
@@ -144,6 +201,16 @@ class GraphSlam {
   std::vector<hal::Pose2> refined_;  // per scan, after finish() with refine_scan_graph
   int keyframes_since_optimize_ = 0;
   bool pending_loop_ = false;
+  bool lost_ = false;
+  int failed_matches_ = 0;
+  bool skip_odometry_edge_ = false;  // the next keyframe's: a relocalization crossed a jump
+  hal::Stamp last_relocalize_s_ = -1e18;
+  hal::Stamp last_match_stamp_s_ = -1e18;
+  hal::Stamp last_fit_s_ = -1e18;
+  std::size_t scans_before_doubt_ = 0;  // scans_ up to the last one that fitted
+  std::optional<Relocalization> relocalize_candidate_;
+  hal::Pose2 relocalize_first_predicted_;
+  int relocalize_agreements_ = 0;
   GraphSlamStats stats_;
 };
 

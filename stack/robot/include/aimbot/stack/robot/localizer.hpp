@@ -40,11 +40,19 @@ class Localizer {
   hal::Pose2 T_map_odom() const { return T_map_odom_; }
   // Safe to navigate on: AMCL's best hypothesis holds most of the weight and
   // is compact to within a few decimetres (a corridor spreads the cloud along
-  // its axis without the robot being lost); always true for SLAM/odometry.
+  // its axis without the robot being lost); for SLAM, false while it is lost
+  // (GraphSlam::lost); always true for odometry.
   bool localized() const { return localized_; }
   // AMCL's own, stricter convergence (what scoring of global localization
   // uses); true for SLAM/odometry.
   bool converged() const { return converged_; }
+
+  // Poses up to this stamp are vouched for: SLAM's newest scan that fitted
+  // its map (a pose after it may still turn out to be a jump odometry did
+  // not see); +inf for AMCL and odometry, which have no such check.
+  hal::Stamp vouched_until_s() const;
+  // SLAM: check the next scan against the map even if the robot stands.
+  void check_soon();
 
   // kSlam: the keyframe map now (empty optional before the first keyframe).
   std::optional<hal::OccupancyGrid> slam_map() const;

@@ -5,7 +5,8 @@
 //             (complete, the rest unreachable, or the time budget);
 //   kPlan     plan scans (goals, tour, pan/tilt shots) on the built map;
 //   kTour     drive the tour and take the shots;
-//   kDone, or kFailed with its reason (a scan plan that cannot be made).
+//   kDone, or kFailed with its reason (a scan plan that cannot be made, the
+//   robot lost for longer than lost_timeout_s).
 // It sees only the robot program's public face: no ground truth.
 #pragma once
 
@@ -28,9 +29,13 @@ struct MissionOptions {
   bool scan = true;  // false: explore only
   planning::ScanPlanConfig scan_plan;
   double settle_s = 0.3;
+  // Lost (the localizer says so: a kidnapping, a map that no longer fits)
+  // for longer than this: the mission stops and fails, saying so. While
+  // lost it issues no goal and takes no shot.
+  double lost_timeout_s = 120.0;
 };
 
-// Keys: survey_first, exploration: {...}, scan, scan_plan: {planner keys}, settle_s.
+// Keys: survey_first, exploration: {...}, scan, scan_plan: {planner keys}, settle_s, lost_timeout_s.
 void read_mission_options(const io::CheckedYaml& y, MissionOptions& o);
 
 enum class MissionPhase { kSurvey, kExplore, kPlan, kTour, kDone, kFailed };
@@ -67,6 +72,10 @@ class Mission {
   std::optional<planning::ScanPlan> plan_;
   std::string failure_;
   hal::Stamp explore_started_s_ = -1.0, explore_ended_s_ = -1.0;
+  hal::Stamp lost_since_s_ = -1.0;
+  // True when the mission may go on; false while lost (then failed after
+  // lost_timeout_s).
+  bool check_localized(RobotProgram& robot, hal::Stamp now);
 };
 
 }  // namespace aimbot::stack::robot

@@ -70,6 +70,9 @@ struct RobotConfig {
   double look_ahead_m = 1.5;           // ... toward the path this far ahead
   double look_ahead_max_pan_rad = 1.05;
   double map_padding_m = 3.0;          // unknown margin around a growing map for planning
+  // SLAM lost with no drive under way (the navigator turns a lost robot it
+  // is driving): turn in place at this rate so new views can place it again.
+  double lost_turn_rate_radps = 0.4;
 };
 
 }  // namespace aimbot::stack::robot

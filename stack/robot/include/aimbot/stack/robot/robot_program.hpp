@@ -108,7 +108,12 @@ class RobotProgram : private RobotActions {
   void maybe_checkpoint();
   void control();
   void refresh_slam_map();
-  void save_scan(const hal::RgbdFrame& frame);
+  void save_scan(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_map_camera);
+  Eigen::Isometry3d T_map_camera(const hal::RgbdFrame& frame) const;
+  // A requested shot is written once the localizer vouches for its pose (a
+  // scan after it fitted the map); dropped if the robot turns out lost (the
+  // tour asks again).
+  void commit_held_shot();
   void point_camera(double pan_rad, double tilt_rad) override;
   bool camera_still() const override;
   bool capture_pending() const override { return capture_requested_; }
@@ -141,6 +146,11 @@ class RobotProgram : private RobotActions {
   hal::Stamp capture_requested_at_s_ = 0.0;
   double pan_target_rad_ = 0.0, tilt_target_rad_ = 0.0;
   std::size_t scans_saved_ = 0;
+  struct HeldShot {
+    hal::RgbdFrame frame;
+    Eigen::Isometry3d T_map_camera;
+  };
+  std::optional<HeldShot> held_shot_;
   int checkpoint_sequence_ = 0, resumes_ = 0;
   hal::Stamp last_checkpoint_s_ = -1e9;
   std::optional<TourProgress> checkpointed_;

@@ -1,0 +1,79 @@
+// Lost and found: GraphSlam's search for where a lost robot is (see
+// GraphSlamOptions: lost_after_failed_matches, relocalize_*).
+#include <chrono>
+#include <cmath>
+
+#include "aimbot/stack/graph_slam.hpp"
+#include "graph_slam_submap.hpp"
+
+namespace aimbot::stack {
+
+std::optional<GraphSlam::Relocalization> GraphSlam::search_everywhere(const std::vector<Eigen::Vector2d>& points,
+                                                                      const hal::Pose2& predicted) {
+  std::optional<Relocalization> best;
+  for (std::size_t i = 0; i < submaps_.size(); ++i) {
+    Submap& sm = *submaps_[i];
+    if (sm.nodes.empty()) continue;
+    if (!sm.finished) sm.update_fields(options_.likelihood_sigma_m);
+    const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
+    // Around where the submap's scans were taken, every heading: dead
+    // reckoning after a jump says nothing about where the robot is.
+    const Eigen::Vector2d centre = sm.centre_sum / static_cast<double>(sm.nodes.size());
+    const hal::Pose2 guess{centre.x(), centre.y(), between(T_map_anchor, predicted).yaw_rad};
+    ++stats_.relocalize_searches;
+    const MatchResult m = match_scan_wide(*sm.fine, *sm.coarse, points, guess, options_.relocalize_window,
+                                          options_.loop_candidates);
+    if (!m.ok || m.score < options_.relocalize_min_score || (best && m.score <= best->match.score)) continue;
+    best = Relocalization{static_cast<int>(i), m, compose(T_map_anchor, m.pose), predicted};
+  }
+  return best;
+}
+
+std::optional<GraphSlam::Relocalization> GraphSlam::try_relocalize(const std::vector<Eigen::Vector2d>& points,
+                                                                   const hal::Pose2& predicted, hal::Stamp stamp) {
+  if (!options_.relocalize || stamp - last_relocalize_s_ < options_.relocalize_period_s) return std::nullopt;
+  last_relocalize_s_ = stamp;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<Relocalization> found = search_everywhere(points, predicted);
+  stats_.relocalize_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // One view may fit a look-alike place. Taken as the place: matches from
+  // `relocalize_confirmations` further views, each where odometry says the
+  // robot went since the last (it turns while lost), spanning
+  // relocalize_view_change_* in all; any view that fits nowhere or
+  // elsewhere starts again.
+  if (!found) {
+    relocalize_candidate_.reset();
+    return std::nullopt;
+  }
+  if (!relocalize_candidate_) {
+    relocalize_candidate_ = found;
+    relocalize_first_predicted_ = predicted;
+    relocalize_agreements_ = 0;
+    return std::nullopt;
+  }
+  const hal::Pose2 expected = compose(relocalize_candidate_->T_map_scan, between(relocalize_candidate_->predicted, predicted));
+  const hal::Pose2 d = between(expected, found->T_map_scan);
+  if (std::hypot(d.x_m, d.y_m) > options_.relocalize_agreement_m || std::abs(d.yaw_rad) > options_.relocalize_agreement_rad) {
+    relocalize_candidate_ = found;
+    relocalize_first_predicted_ = predicted;
+    relocalize_agreements_ = 0;
+    return std::nullopt;
+  }
+  relocalize_candidate_ = found;
+  ++relocalize_agreements_;
+  const hal::Pose2 span = between(relocalize_first_predicted_, predicted);
+  if (relocalize_agreements_ < options_.relocalize_confirmations ||
+      (std::hypot(span.x_m, span.y_m) < options_.relocalize_view_change_m &&
+       std::abs(span.yaw_rad) < options_.relocalize_view_change_rad))
+    return std::nullopt;
+  relocalize_candidate_.reset();
+  lost_ = false;
+  failed_matches_ = 0;
+  ++stats_.relocalizations;
+  // The active submaps hold the place the robot left: new ones start here.
+  for (int idx : active_) finish_submap(idx);
+  active_.clear();
+  return found;
+}
+
+}  // namespace aimbot::stack

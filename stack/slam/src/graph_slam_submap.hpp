@@ -1,0 +1,37 @@
+// GraphSlam's submap record, shared by its source files (not an interface).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "aimbot/stack/graph_slam.hpp"
+#include "aimbot/stack/probability_grid.hpp"
+#include "aimbot/stack/submap_field.hpp"
+
+namespace aimbot::stack {
+
+struct GraphSlam::Submap {
+  int anchor = 0;  // node whose frame the grid lives in
+  // The log-odds grid, while scans are inserted; a finished submap keeps its
+  // matching fields only (loop closure needs nothing else), so memory grows
+  // with the surfaces mapped rather than with the area every submap swept.
+  std::unique_ptr<ProbabilityGrid> grid;
+  int keyframes = 0;
+  bool finished = false;
+  std::vector<int> nodes;
+  Eigen::Vector2d centre_sum = Eigen::Vector2d::Zero();  // of node positions in the anchor frame
+  std::unique_ptr<SubmapField> fine, coarse;
+  bool dirty = true;
+  explicit Submap(double res) : grid(std::make_unique<ProbabilityGrid>(res)) {}
+  // Fine and max-pooled fields, rebuilt after the grid changed.
+  void update_fields(double sigma) {
+    if (!dirty && fine) return;
+    fine = std::make_unique<SubmapField>(*grid, sigma);
+    coarse = std::make_unique<SubmapField>(fine->max_pooled(4));
+    dirty = false;
+  }
+};
+
+}  // namespace aimbot::stack
