@@ -20,7 +20,7 @@ add_test(NAME benchmark.slam2d COMMAND ${CMAKE_SOURCE_DIR}/tools/bench_slam.sh $
 set_tests_properties(benchmark.slam2d PROPERTIES LABELS benchmark ENVIRONMENT "AIMBOT_EXE=$<TARGET_FILE:aimbot>;AIMBOT_DATA_DIR=${AIMBOT_DATA_DIR}")
 
 # Pairwise registration: fast vs colour ICP vs PCL GICP, bunny + simulated RGB-D pair.
-add_executable(bench_registration bench_registration.cpp)
+add_executable(bench_registration bench_registration.cpp icl_nuim_pairs.cpp)
 target_link_libraries(bench_registration PRIVATE aimbot_stack_registration aimbot_stack_reconstruction aimbot_io aimbot_sim)
 target_compile_definitions(bench_registration PRIVATE AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AIMBOT_DATA_DIR_DEFAULT="${AIMBOT_DATA_DIR}")
 aimbot_warnings(bench_registration)

@@ -3,9 +3,11 @@
 // robot), on the Stanford bunny (bun045 -> bun000, ground truth bun.conf) and
 // on a simulated RGB-D pair (seed_lab, ground truth = the true camera poses).
 // Prints one row per registration and a summary with the speed ratio.
-// Usage: bench_registration [all|bunny|rgbd|rgbd_smoothed [fast|fast_geom|fast_knn|color_icp|gicp|gicp_wide]] (default all, every method).
+// `icl`: seven pairs rendered in apartment.sdf's living room with the ICL-NUIM
+// Kinect noise model instead of our simulator's (icl_nuim_pairs.hpp).
+// Usage: bench_registration [all|bunny|rgbd|rgbd_smoothed|icl [fast|fast_geom|fast_knn|color_icp|gicp|gicp_wide]] (default all, every method).
 // Data dir: AIMBOT_DATA_DIR. AIMBOT_BENCH_COLOUR_WEIGHT / AIMBOT_BENCH_COLOUR_FLOOR override fast's colour_weight /
-// colour_gradient_floor (for tuning).
+// colour_gradient_floor (for tuning); AIMBOT_BENCH_ICL_NOISE="shift,disparity,distortion,colour" the icl noise.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +28,7 @@
 #include "aimbot/stack/rgbd_cloud.hpp"
 #include "aimbot/hal/robot_description.hpp"
 #include "aimbot/sim/simulator.hpp"
+#include "icl_nuim_pairs.hpp"
 
 namespace {
 
@@ -213,6 +216,41 @@ void bench_rgbd(bool smoothed) {
     }
 }
 
+// The seven ICL-NUIM-like pairs, every method once per pair from identity
+// (2 cm voxels, 0.3 m search as on the seed_lab pair).
+void bench_icl() {
+  const auto world = aimbot::sim::load_world(std::string(AIMBOT_SOURCE_DIR) + "/worlds/apartment.sdf");
+  const aimbot::sim::Scene scene(world, {});
+  aimbot::bench::IclNoise noise;
+  if (const char* n = std::getenv("AIMBOT_BENCH_ICL_NOISE"))  // "shift,disparity,distortion,colour" (analysis)
+    std::sscanf(n, "%lf,%lf,%lf,%lf", &noise.lateral_shift_px, &noise.disparity_noise, &noise.distortion, &noise.colour_noise);
+  std::printf("icl: apartment living room, ICL-NUIM noise (shift %.2f px, disparity sigma %.3f of 1/8 px, distortion %.3f, "
+              "colour sigma %.1f); start = identity\n", noise.lateral_shift_px, noise.disparity_noise, noise.distortion,
+              noise.colour_noise);
+  const auto pairs = aimbot::bench::icl_pairs();
+  header();
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const auto [target, source] = aimbot::bench::icl_pair_clouds(scene, pairs[p], noise);
+    const Eigen::Isometry3d gt = pairs[p].T_world_target.inverse() * pairs[p].T_world_source;
+    const std::string start = "pair" + std::to_string(p);
+    // Kept for `aimbot register` by hand (VIEWPOINT = true camera pose).
+    const fs::path keep = fs::temp_directory_path() / "aimbot_bench_registration";
+    fs::create_directories(keep);
+    aimbot::io::write_pcd((keep / ("icl_" + start + "_target.pcd")).string(), target, pairs[p].T_world_target);
+    aimbot::io::write_pcd((keep / ("icl_" + start + "_source.pcd")).string(), source, pairs[p].T_world_source);
+    std::printf("%s: source %zu points, target %zu points; true motion %.1f mm, %.2f deg, exposure %.3f\n", start.c_str(),
+                source.size(), target.size(), gt.translation().norm() * 1000, Eigen::AngleAxisd(gt.linear()).angle() * 180 / M_PI,
+                pairs[p].exposure_source);
+    for (const auto& c : kConfigs) {
+      if (!g_only.empty() && g_only != c.label) continue;
+      const RegistrationOptions o = options_for(c, 0.02, 0.3);
+      double cpu = 0;
+      const auto r = timed(source, target, Eigen::Isometry3d::Identity(), o, cpu);
+      row("icl", c.label, 0.02, start, r, cpu, gt);
+    }
+  }
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0 : v[v.size() / 2];
@@ -229,6 +267,7 @@ int main(int argc, char** argv) {
   if (which == "all" || which == "bunny") bench_bunny(data);
   if (which == "all" || which == "rgbd") bench_rgbd(false);
   if (which == "all" || which == "rgbd_smoothed") bench_rgbd(true);
+  if (which == "all" || which == "icl") bench_icl();
   std::printf("\nsummary (failed = not converged, scored at the fallback pose)\n%-7s %-9s %5s  %8s %8s %9s %9s %8s %6s\n",
               "pair", "method", "vox", "rot_max", "rot_med", "trans_max", "trans_med", "cpu_med", "failed");
   for (const auto& [k, s] : g_summary)
@@ -236,7 +275,7 @@ int main(int argc, char** argv) {
                 median(s.rot), *std::max_element(s.trans.begin(), s.trans.end()), median(s.trans), median(s.ms), s.failed, s.rot.size());
   for (const auto& [k, s] : g_summary) {
     if (k.find("fast     ") == std::string::npos) continue;
-    for (const char* other : {"gicp     ", "gicp_wide"}) {
+    for (const char* other : {"fast_geom", "color_icp", "gicp     ", "gicp_wide"}) {
       std::string g = k;
       g.replace(g.find("fast     "), 9, other);
       if (!g_summary.count(g)) continue;
