@@ -14,8 +14,9 @@
 namespace aimbot::bench {
 namespace {
 
-sim::CameraConfig ideal_camera() {
+sim::CameraConfig ideal_camera(double light_ambient) {
   sim::CameraConfig c;
+  c.light_ambient = light_ambient;
   c.depth_noise_k = 0.0;
   c.disparity_subpixel = 0.0;
   c.auto_exposure = false;
@@ -43,7 +44,7 @@ Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& at)
 
 hal::RgbdFrame icl_frame(const sim::Scene& scene, const Eigen::Isometry3d& T_world_optical, const IclNoise& noise,
                          double exposure, std::uint64_t seed) {
-  static const sim::RgbdModel model(ideal_camera());
+  const sim::RgbdModel model(ideal_camera(noise.light_ambient));
   sim::Rng render_rng(seed, 1), rng(seed, 2);
   const hal::RgbdFrame ideal = model.render(scene, T_world_optical, 0.0, render_rng);
   hal::RgbdFrame f = ideal;
@@ -121,8 +122,9 @@ std::vector<IclPair> icl_pairs() {
 
 std::pair<hal::PointCloud, hal::PointCloud> icl_pair_clouds(const sim::Scene& scene, const IclPair& pair,
                                                             const IclNoise& noise) {
-  return {icl_cloud(icl_frame(scene, pair.T_world_target, noise, pair.exposure_target, 2 * pair.seed)),
-          icl_cloud(icl_frame(scene, pair.T_world_source, noise, pair.exposure_source, 2 * pair.seed + 1))};
+  const double et = noise.exposure_change ? pair.exposure_target : 1.0, es = noise.exposure_change ? pair.exposure_source : 1.0;
+  return {icl_cloud(icl_frame(scene, pair.T_world_target, noise, et, 2 * pair.seed)),
+          icl_cloud(icl_frame(scene, pair.T_world_source, noise, es, 2 * pair.seed + 1))};
 }
 
 }  // namespace aimbot::bench

@@ -36,9 +36,11 @@ struct IclNoise {
   double lateral_shift_px = 0.5;
   double disparity_noise = 1.0 / 6.0;    // in 1/8 px steps
   double fb_steps_cm = 35130.0;          // f * b * 8 with depth in cm (f 580 px, b 7.5 cm)
-  double distortion = 0.004;             // relative, at 3 m in the image corners
+  double distortion = 0.001;             // relative, at 3 m in the image corners
   double colour_noise = 3.0;             // grey levels (0..255), per channel
   double range_min_m = 0.4, range_max_m = 4.0;
+  double light_ambient = 0.45;           // the simulator's shading (1: none)
+  bool exposure_change = true;           // false: every frame at gain 1
 };
 
 // One noisy frame from `T_world_optical` (optical frame: z forward, x right,

@@ -119,8 +119,9 @@ target_link_libraries(test_graph_slam_lost PRIVATE aimbot_stack_slam)
 aimbot_test(test_reconstruction test_reconstruction.cpp test_colour_reconstruction.cpp test_rgbd_cloud.cpp)
 target_link_libraries(test_reconstruction PRIVATE aimbot_stack_reconstruction aimbot_eval aimbot_io)
 
-aimbot_test(test_registration test_registration.cpp test_cloud_io.cpp test_colour_registration.cpp)
-target_link_libraries(test_registration PRIVATE aimbot_stack_registration aimbot_io)
+aimbot_test(test_registration test_registration.cpp test_cloud_io.cpp test_colour_registration.cpp test_icl_registration.cpp
+            ${CMAKE_SOURCE_DIR}/bench/icl_nuim_pairs.cpp)
+target_link_libraries(test_registration PRIVATE aimbot_stack_registration aimbot_io aimbot_sim)
 
 aimbot_test(test_register_cli test_register_cli.cpp)
 target_link_libraries(test_register_cli PRIVATE aimbot_io)
