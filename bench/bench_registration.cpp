@@ -7,7 +7,7 @@
 // Kinect noise model instead of our simulator's (icl_nuim_pairs.hpp).
 // Usage: bench_registration [all|bunny|rgbd|rgbd_smoothed|icl [fast|fast_geom|fast_knn|color_icp|gicp|gicp_wide]] (default all, every method).
 // Data dir: AIMBOT_DATA_DIR. AIMBOT_BENCH_COLOUR_WEIGHT / AIMBOT_BENCH_COLOUR_FLOOR override fast's colour_weight /
-// colour_gradient_floor (for tuning); AIMBOT_BENCH_ICL_NOISE="shift,disparity,distortion,colour[,ambient]" the icl noise,
+// colour_gradient_floor (for tuning); AIMBOT_BENCH_ICL_NOISE="shift,disparity,distortion,colour[,ambient[,fb_steps_cm]]" the icl noise,
 // AIMBOT_BENCH_ICL_NO_EXPOSURE: no exposure change between its frames; AIMBOT_BENCH_ICL_VECTORS: print each
 // error as a vector (analysis).
 #include <algorithm>
@@ -225,8 +225,8 @@ void bench_icl() {
   const aimbot::sim::Scene scene(world, {});
   aimbot::bench::IclNoise noise;
   if (const char* n = std::getenv("AIMBOT_BENCH_ICL_NOISE"))  // "shift,disparity,distortion,colour" (analysis)
-    std::sscanf(n, "%lf,%lf,%lf,%lf,%lf", &noise.lateral_shift_px, &noise.disparity_noise, &noise.distortion, &noise.colour_noise,
-                &noise.light_ambient);
+    std::sscanf(n, "%lf,%lf,%lf,%lf,%lf,%lf", &noise.lateral_shift_px, &noise.disparity_noise, &noise.distortion,
+                &noise.colour_noise, &noise.light_ambient, &noise.fb_steps_cm);
   if (std::getenv("AIMBOT_BENCH_ICL_NO_EXPOSURE")) noise.exposure_change = false;
   std::printf("icl: apartment living room, ICL-NUIM noise (shift %.2f px, disparity sigma %.3f of 1/8 px, distortion %.3f, "
               "colour sigma %.1f); start = identity\n", noise.lateral_shift_px, noise.disparity_noise, noise.distortion,

@@ -107,7 +107,7 @@ std::vector<Eigen::Matrix3f> plane_covariances(const std::vector<Eigen::Vector3f
 }
 
 VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, double voxel_m, const std::vector<float>& intensity,
-                               bool gradients) {
+                               bool gradients, double denoise_thickness_ratio) {
   const float inv = static_cast<float>(1.0 / voxel_m);
   // Pass 1: first and second moments of the raw points per cell, relative to
   // the cell's corner (so float keeps its precision far from the origin). A
@@ -165,21 +165,30 @@ VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, doubl
     cells[k].n = r.n;
   }
   // Pass 2: per cell, the centroid, and the covariance of the raw points of
-  // its 3x3x3 neighbourhood, regularised to a plane.
+  // its 3x3x3 neighbourhood, regularised to a plane; for the denoising test
+  // the centroid on that plane and the neighbourhood's thickness.
   VoxelGaussians out;
-  out.points.resize(cells.size());
-  out.covs.assign(cells.size(), Eigen::Matrix3f::Identity());
+  const std::size_t n_cells = cells.size();
+  out.points.resize(n_cells);
+  out.covs.assign(n_cells, Eigen::Matrix3f::Identity());
   if (colour) {
-    out.intensities.resize(raw.size());
-    for (std::size_t k = 0; k < raw.size(); ++k) out.intensities[k] = raw[k].c / raw[k].n;
+    out.intensities.resize(n_cells);
+    for (std::size_t k = 0; k < n_cells; ++k) out.intensities[k] = raw[k].c / raw[k].n;
   }
-  for (std::size_t k = 0; k < cells.size(); ++k) out.points[k] = (cells[k].sum / cells[k].n).cast<float>();
+  for (std::size_t k = 0; k < n_cells; ++k) out.points[k] = (cells[k].sum / cells[k].n).cast<float>();
   const bool fit_gradients = colour && gradients;
-  if (fit_gradients) out.gradients.assign(cells.size(), Eigen::Vector3f::Zero());
-  std::int32_t neighbours[27];
-  for (std::size_t k = 0; k < cells.size(); ++k) {
+  const bool may_denoise = denoise_thickness_ratio >= 0.0;
+  // Neighbour lists are kept when a later pass needs them (gradients, smoothing).
+  const bool keep_neighbours = fit_gradients || (may_denoise && colour);
+  std::vector<std::int32_t> neighbours(keep_neighbours ? 27 * n_cells : 27);
+  std::vector<std::uint8_t> neighbour_count(keep_neighbours ? n_cells : 0);
+  std::vector<Eigen::Vector3f> on_plane;
+  std::vector<float> thickness;
+  if (may_denoise) on_plane = out.points;
+  for (std::size_t k = 0; k < n_cells; ++k) {
     Moments m;
     int occupied = 0;
+    std::int32_t* nb = neighbours.data() + (keep_neighbours ? 27 * k : 0);
     const Eigen::Vector3i& c = coords[k];
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
@@ -190,8 +199,9 @@ VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, doubl
           m.sum += o.sum;
           m.sq += o.sq;
           m.n += o.n;
-          neighbours[occupied++] = j;
+          nb[occupied++] = j;
         }
+    if (keep_neighbours) neighbour_count[k] = static_cast<std::uint8_t>(occupied);
     if (occupied >= 3 && m.n >= 5) {  // else isotropic: no shape information
       const Eigen::Vector3d mean = m.sum / m.n;
       const Eigen::Matrix3d C = m.sq / m.n - mean * mean.transpose();
@@ -199,13 +209,47 @@ VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, doubl
       es.computeDirect(C);
       const Eigen::Matrix3f U = es.eigenvectors().cast<float>();
       out.covs[k] = U * Eigen::Vector3f(1e-3f, 1.0f, 1.0f).asDiagonal() * U.transpose();
+      if (may_denoise) {
+        const Eigen::Vector3d normal = es.eigenvectors().col(0), p = out.points[k].cast<double>();
+        on_plane[k] = (p - normal.dot(p - mean) * normal).cast<float>();
+        thickness.push_back(static_cast<float>(std::sqrt(std::max(0.0, es.eigenvalues()[0]))));
+      }
     }
-    if (!fit_gradients) continue;
-    // The intensity gradient on the same neighbourhood's tangent plane, from
-    // the neighbouring cells' centroids and mean intensities (no search).
+  }
+  // Depth noise a sizeable part of the voxel (disparity steps of raw depth):
+  // a centroid sits on its cell's terrace, off the surface, so it is put on
+  // its neighbourhood's plane; the colour samples it holds were placed by
+  // that noise too, so its intensity becomes the neighbourhood's
+  // (centre-weighted: 8 / 4 / 2 / 1 for the cell, faces, edges, corners).
+  bool denoise = false;
+  if (may_denoise && !thickness.empty()) {
+    const auto mid = thickness.begin() + static_cast<std::ptrdiff_t>(thickness.size() / 2);
+    std::nth_element(thickness.begin(), mid, thickness.end());
+    denoise = *mid > denoise_thickness_ratio * voxel_m;
+  }
+  out.denoised = denoise;
+  if (denoise) {
+    out.points = std::move(on_plane);
+    for (std::size_t k = 0; colour && k < n_cells; ++k) {
+      double sum_c = 0, sum_n = 0;
+      for (int q = 0; q < neighbour_count[k]; ++q) {
+        const auto j = static_cast<std::size_t>(neighbours[27 * k + static_cast<std::size_t>(q)]);
+        const Eigen::Vector3i d = (coords[j] - coords[k]).cwiseAbs();
+        const double w = std::ldexp(1.0, 3 - d.sum());
+        sum_c += w * raw[j].c;
+        sum_n += w * raw[j].n;
+      }
+      out.intensities[k] = static_cast<float>(sum_c / sum_n);
+    }
+  }
+  if (!fit_gradients) return out;
+  // The intensity gradient on each neighbourhood's tangent plane, from the
+  // neighbouring cells' centroids and intensities (no search).
+  out.gradients.assign(n_cells, Eigen::Vector3f::Zero());
+  for (std::size_t k = 0; k < n_cells; ++k) {
     TangentGradientFit fit(tangent_projector(out.covs[k]));
-    for (int q = 0; q < occupied; ++q) {
-      const auto j = static_cast<std::size_t>(neighbours[q]);
+    for (int q = 0; q < neighbour_count[k]; ++q) {
+      const auto j = static_cast<std::size_t>(neighbours[27 * k + static_cast<std::size_t>(q)]);
       if (j == k) continue;
       fit.add((out.points[j] - out.points[k]).cast<double>(), static_cast<double>(out.intensities[j] - out.intensities[k]));
     }

@@ -42,7 +42,9 @@ std::vector<GicpLevel> make_pyramid(const PointCloud& cloud, const RegistrationO
       // Centroids and covariances from the raw moments per cell: no
       // neighbour search (the largest cost of GICP otherwise).
       // Intensity gradients on a target only (a source needs just its intensities).
-      VoxelGaussians g = l == n - 1 ? voxel_gaussians(cloud.points, L.voxel_m, intensity, build_trees)
+      // The finest level of noisy depth is denoised (registration.hpp); a
+      // coarser one sees that noise at a smaller share of its voxel.
+      VoxelGaussians g = l == n - 1 ? voxel_gaussians(cloud.points, L.voxel_m, intensity, build_trees, o.fast_denoise_thickness_ratio)
                                     : voxel_gaussians(levels.back().points, L.voxel_m, levels.back().intensity, build_trees);
       const bool knn_covariances = knn_allowed && static_cast<double>(cloud.size()) <
                                                       o.knn_fine_max_points_per_cell * static_cast<double>(g.points.size());

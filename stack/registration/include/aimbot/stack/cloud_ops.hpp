@@ -41,13 +41,22 @@ std::vector<Eigen::Matrix3f> plane_covariances(const std::vector<Eigen::Vector3f
 // mean intensity per cell, and with `gradients` its tangent-plane gradient
 // fitted over the neighbouring cells' centroids (1/m); otherwise those stay
 // empty.
+// denoise_thickness_ratio >= 0: when the median thickness of the cells'
+// neighbourhoods (square root of the covariance's smallest eigenvalue)
+// exceeds that fraction of voxel_m, each centroid is replaced by its
+// projection on its neighbourhood's plane (along the normal) and each
+// intensity by the neighbourhood's, weighted 8 / 4 / 2 / 1 for the cell and
+// the face, edge and corner neighbours (times their point counts); the
+// gradients are fitted to those. Negative: never (the plain voxel Gaussians).
 struct VoxelGaussians {
   std::vector<Eigen::Vector3f> points;
   std::vector<Eigen::Matrix3f> covs;
   std::vector<float> intensities;
   std::vector<Eigen::Vector3f> gradients;
+  bool denoised = false;
 };
 VoxelGaussians voxel_gaussians(const std::vector<Eigen::Vector3f>& points, double voxel_m,
-                               const std::vector<float>& intensity = {}, bool gradients = false);
+                               const std::vector<float>& intensity = {}, bool gradients = false,
+                               double denoise_thickness_ratio = -1.0);
 
 }  // namespace aimbot::stack

@@ -118,6 +118,17 @@ struct RegistrationOptions {
   int fast_levels = 0;
   int covariance_neighbours = 8;
   double knn_fine_max_points_per_cell = 3.0;
+  // Fast: raw depth's noise at the finest level. When the median thickness
+  // of the voxel neighbourhoods (cloud_ops.hpp) exceeds this fraction of
+  // voxel_m, each voxel's point is put on its neighbourhood's plane and its
+  // intensity is the neighbourhood's weighted mean (cloud_ops.hpp). Why:
+  // structured light's disparity steps leave raw depth in terraces fixed in
+  // the camera, so a voxel centroid sits up to half a step off the surface,
+  // differently in each view (a bias, not noise), and the colour samples of
+  // a voxel are the pixels that noise put there. The 2 cm medians measured:
+  // bench ICL-NUIM-like pairs 20-25 %, seed_lab raw 33-36 %, smoothed 5-6 %;
+  // bunny at 2 / 5 mm 8 / 12 % (left as they are). Negative: off.
+  double fast_denoise_thickness_ratio = 0.15;
   // Fast: extra starts at the coarsest level (rotations of +-fast_search_deg
   // about the source centroid, each axis), tried only when the plain start
   // fails its checks; the start with the best inlier ratio wins. 0 = off.
