@@ -7,9 +7,9 @@
 // Kinect noise model instead of our simulator's (icl_nuim_pairs.hpp).
 // Usage: bench_registration [all|bunny|rgbd|rgbd_smoothed|icl [fast|fast_geom|fast_knn|color_icp|gicp|gicp_wide]] (default all, every method).
 // Data dir: AIMBOT_DATA_DIR. AIMBOT_BENCH_COLOUR_WEIGHT / AIMBOT_BENCH_COLOUR_FLOOR override fast's colour_weight /
-// colour_gradient_floor (for tuning); AIMBOT_BENCH_ICL_NOISE="shift,disparity,distortion,colour[,ambient[,fb_steps_cm]]" the icl noise,
-// AIMBOT_BENCH_ICL_NO_EXPOSURE: no exposure change between its frames; AIMBOT_BENCH_ICL_VECTORS: print each
-// error as a vector (analysis).
+// colour_gradient_floor (for tuning), AIMBOT_BENCH_DENOISE_RATIO its fast_denoise_thickness_ratio (-1: off); AIMBOT_BENCH_ICL_NOISE="shift,disparity,distortion,colour[,ambient[,fb_steps_cm]]" the icl noise,
+// AIMBOT_BENCH_ICL_NO_EXPOSURE: no exposure change between its frames; AIMBOT_BENCH_ICL_SEED=N: other noise
+// draws; AIMBOT_BENCH_ICL_VECTORS: print each error as a vector (analysis).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -125,6 +125,8 @@ RegistrationOptions options_for(const Config& c, double voxel_m, double max_corr
     o.colour_weight = std::atof(w);
   if (const char* f = std::getenv("AIMBOT_BENCH_COLOUR_FLOOR"); f && c.method == RegistrationMethod::Fast)
     o.colour_gradient_floor = std::atof(f);
+  if (const char* d = std::getenv("AIMBOT_BENCH_DENOISE_RATIO"); d && c.method == RegistrationMethod::Fast)
+    o.fast_denoise_thickness_ratio = std::atof(d);
   return o;
 }
 
@@ -228,6 +230,7 @@ void bench_icl() {
     std::sscanf(n, "%lf,%lf,%lf,%lf,%lf,%lf", &noise.lateral_shift_px, &noise.disparity_noise, &noise.distortion,
                 &noise.colour_noise, &noise.light_ambient, &noise.fb_steps_cm);
   if (std::getenv("AIMBOT_BENCH_ICL_NO_EXPOSURE")) noise.exposure_change = false;
+  if (const char* s = std::getenv("AIMBOT_BENCH_ICL_SEED")) noise.seed_offset = std::strtoull(s, nullptr, 10);
   std::printf("icl: apartment living room, ICL-NUIM noise (shift %.2f px, disparity sigma %.3f of 1/8 px, distortion %.3f, "
               "colour sigma %.1f); start = identity\n", noise.lateral_shift_px, noise.disparity_noise, noise.distortion,
               noise.colour_noise);

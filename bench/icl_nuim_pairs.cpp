@@ -123,8 +123,9 @@ std::vector<IclPair> icl_pairs() {
 std::pair<hal::PointCloud, hal::PointCloud> icl_pair_clouds(const sim::Scene& scene, const IclPair& pair,
                                                             const IclNoise& noise) {
   const double et = noise.exposure_change ? pair.exposure_target : 1.0, es = noise.exposure_change ? pair.exposure_source : 1.0;
-  return {icl_cloud(icl_frame(scene, pair.T_world_target, noise, et, 2 * pair.seed)),
-          icl_cloud(icl_frame(scene, pair.T_world_source, noise, es, 2 * pair.seed + 1))};
+  const std::uint64_t seed = 2 * pair.seed + 1000 * noise.seed_offset;
+  return {icl_cloud(icl_frame(scene, pair.T_world_target, noise, et, seed)),
+          icl_cloud(icl_frame(scene, pair.T_world_source, noise, es, seed + 1))};
 }
 
 }  // namespace aimbot::bench

@@ -41,6 +41,7 @@ struct IclNoise {
   double range_min_m = 0.4, range_max_m = 4.0;
   double light_ambient = 0.45;           // the simulator's shading (1: none)
   bool exposure_change = true;           // false: every frame at gain 1
+  std::uint64_t seed_offset = 0;         // added to every frame's noise seed (other draws)
 };
 
 // One noisy frame from `T_world_optical` (optical frame: z forward, x right,

@@ -125,9 +125,10 @@ struct RegistrationOptions {
   // structured light's disparity steps leave raw depth in terraces fixed in
   // the camera, so a voxel centroid sits up to half a step off the surface,
   // differently in each view (a bias, not noise), and the colour samples of
-  // a voxel are the pixels that noise put there. The 2 cm medians measured:
-  // bench ICL-NUIM-like pairs 20-25 %, seed_lab raw 33-36 %, smoothed 5-6 %;
-  // bunny at 2 / 5 mm 8 / 12 % (left as they are). Negative: off.
+  // a voxel are the pixels that noise put there. The threshold lies between
+  // raw depth and smoothed depth or laser scans at their usual voxels (the
+  // README's "RGB-D pairs with another simulator's noise" gives the
+  // medians). Negative: off.
   double fast_denoise_thickness_ratio = 0.15;
   // Fast: extra starts at the coarsest level (rotations of +-fast_search_deg
   // about the source centroid, each axis), tried only when the plain start
@@ -145,13 +146,14 @@ struct RegistrationOptions {
   // (exposure, white balance) refitted every iteration. Applied only when
   // both clouds have colours and the target's are not constant; otherwise,
   // or with colour_weight = 0, the method is geometric GICP unchanged.
-  // 0 <= colour_weight < 1; colour_gradient_floor > 0. Measured on the
-  // bench's RGB-D pair (14 cm / 8 deg from identity), raw depth: 0.047 deg /
-  // 1.6 mm against 0.145 deg / 2.9 mm geometric (0.097 / 1.9 with k-nearest
-  // covariances, slower); smoothed depth: 0.009 deg / 0.15 mm against
-  // 0.010 / 0.15 geometric. Lower weights lose the raw-depth gain (0.8:
-  // 0.14 deg / 2.7 mm); a lower floor saturates sharp edges sooner.
-  double colour_weight = 0.99;
+  // 0 <= colour_weight < 1; colour_gradient_floor > 0. Why 0.9 and not
+  // the 0.99 chosen while raw depth's terraces still biased the geometric
+  // term: with the finest level denoised (fast_denoise_thickness_ratio) the
+  // point-to-plane residuals are trustworthy, and at 99:1 a few noisy colour
+  // edges decided directions geometry measures better (README, "RGB-D pairs
+  // with another simulator's noise"); a lower floor saturates sharp edges
+  // sooner.
+  double colour_weight = 0.9;
   double colour_gradient_floor = 100.0;  // 1/m
   // ColorIcp (the paper): keep 1 source point in sampling_step; reject a pair
   // when the circular hue difference exceeds hue_threshold_deg or the
