@@ -16,7 +16,7 @@
 //  4. colour: every channel gain * value + N(0, colour_noise²) grey levels,
 //     rounded and clamped to 0..255 (gain = the frame's exposure).
 // The seven pairs: viewpoints in worlds/apartment.sdf's living room (walls,
-// sofa, tables, shelf, posters), 1.1-1.5 m high, looking down 10-25 deg; each
+// sofa, tables, TV, shelf, posters), 1.2-1.5 m high, looking down 7-24 deg; each
 // second frame a few cm and degrees on (seeded, fixed).
 #pragma once
 

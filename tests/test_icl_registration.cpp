@@ -1,8 +1,11 @@
 // Registration on RGB-D pairs degraded by the ICL-NUIM Kinect model instead
 // of our simulator's own (bench/icl_nuim_pairs.hpp; the benchmark is
 // `bench_registration icl`): the model's depth is ICL-NUIM's quantized
-// disparity, and coloured Fast from identity stays within its measured
-// accuracy on two of the seven pairs (the ones rendered fastest to check).
+// disparity, and coloured Fast from identity is within 2 mm on two of the
+// seven pairs. Pair 2 (a frontal postered wall, 2.3 m) is the one the
+// disparity terraces biased: 5.8 mm before Fast denoised raw depth
+// (RegistrationOptions::fast_denoise_thickness_ratio), 1.0 mm after; pair 5
+// 1.5 -> 0.8 mm.
 #include <cmath>
 #include <cstdlib>
 
@@ -42,7 +45,7 @@ TEST(IclRegistration, DepthIsIclNuimQuantizedDisparity) {
 
 TEST(IclRegistration, ColouredFastFromIdentityOnTwoPairs) {
   const auto pairs = bench::icl_pairs();
-  for (const int p : {3, 5}) {
+  for (const int p : {2, 5}) {
     const auto [target, source] = bench::icl_pair_clouds(living_room(), pairs[static_cast<std::size_t>(p)], bench::IclNoise{});
     const Eigen::Isometry3d gt = pairs[static_cast<std::size_t>(p)].T_world_target.inverse() *
                                  pairs[static_cast<std::size_t>(p)].T_world_source;
@@ -52,10 +55,24 @@ TEST(IclRegistration, ColouredFastFromIdentityOnTwoPairs) {
     const auto r = st::register_clouds(source, target, Eigen::Isometry3d::Identity(), o);
     ASSERT_TRUE(r.converged) << "pair " << p << ": " << r.failure;
     const Eigen::Isometry3d d = gt.inverse() * r.T_target_source;
-    // Measured 0.42 / 1.48 mm and 0.02 / 0.03 deg; the true motion is 44-50 mm, 3.7-3.8 deg.
+    // The true motions: 29 mm, 1.4 deg and 44 mm, 3.7 deg.
     EXPECT_LT((r.T_target_source.translation() - gt.translation()).norm(), 0.002) << "pair " << p;
     EXPECT_LT(Eigen::AngleAxisd(d.linear()).angle() * 180.0 / M_PI, 0.1) << "pair " << p;
   }
+}
+
+// The cause: with the finest level left as plain voxel centroids (the
+// terraces kept), pair 2 ends more than 3 mm off.
+TEST(IclRegistration, WithoutDenoisingTheTerracesBiasPairTwo) {
+  const auto pair = bench::icl_pairs()[2];
+  const auto [target, source] = bench::icl_pair_clouds(living_room(), pair, bench::IclNoise{});
+  const Eigen::Isometry3d gt = pair.T_world_target.inverse() * pair.T_world_source;
+  st::RegistrationOptions o;
+  o.voxel_m = 0.02;
+  o.max_correspondence_m = 0.3;
+  o.fast_denoise_thickness_ratio = -1.0;
+  const auto r = st::register_clouds(source, target, Eigen::Isometry3d::Identity(), o);
+  EXPECT_GT((r.T_target_source.translation() - gt.translation()).norm(), 0.003);
 }
 
 }  // namespace
