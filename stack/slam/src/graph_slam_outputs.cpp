@@ -34,7 +34,7 @@ std::vector<hal::StampedPose> GraphSlam::trajectory() const {
 }
 
 hal::OccupancyGrid GraphSlam::keyframe_map() const {
-  ProbabilityGrid grid(options_.map_resolution_m);
+  ProbabilityGrid grid(options_.map_resolution_m, {}, false);  // output only: no surface means
   for (std::size_t k = 0; k < scans_.size(); ++k) {
     const ScanRecord& r = scans_[k];
     if (!r.is_keyframe) continue;
@@ -45,7 +45,7 @@ hal::OccupancyGrid GraphSlam::keyframe_map() const {
 }
 
 hal::OccupancyGrid GraphSlam::map() const {
-  ProbabilityGrid grid(options_.map_resolution_m);
+  ProbabilityGrid grid(options_.map_resolution_m, {}, false);  // output only: no surface means
   for (std::size_t k = 0; k < scans_.size(); ++k) {
     const ScanRecord& r = scans_[k];
     const hal::Pose2 p = scan_pose(k);

@@ -1,76 +1,109 @@
 #include "aimbot/stack/probability_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace aimbot::stack {
 
-ProbabilityGrid::ProbabilityGrid(double resolution_m, const GridUpdate& update)
-    : resolution_m_(resolution_m), update_(update) {}
+struct ProbabilityGrid::Tile {
+  std::array<float, kTileArea> log_odds{};
+  std::array<std::uint32_t, kTileArea> last_update{};  // scan counter: one update per cell per scan
+  std::array<std::uint8_t, kTileArea> observed{};
+  // Sum of hit points (relative to the cell corner) and their count; absent
+  // without hit means.
+  struct Hits {
+    std::array<Eigen::Vector2f, kTileArea> sum;
+    std::array<std::uint16_t, kTileArea> count{};
+    Hits() { sum.fill(Eigen::Vector2f::Zero()); }
+  };
+  std::unique_ptr<Hits> hits;
+};
+
+ProbabilityGrid::ProbabilityGrid(double resolution_m, const GridUpdate& update, bool keep_hit_means)
+    : resolution_m_(resolution_m), update_(update), keep_hit_means_(keep_hit_means) {}
+ProbabilityGrid::~ProbabilityGrid() = default;
+ProbabilityGrid::ProbabilityGrid(ProbabilityGrid&&) noexcept = default;
+ProbabilityGrid& ProbabilityGrid::operator=(ProbabilityGrid&&) noexcept = default;
 
 Eigen::Vector2i ProbabilityGrid::cell_of(const Eigen::Vector2d& p) const {
   return {static_cast<int>(std::floor(p.x() / resolution_m_)), static_cast<int>(std::floor(p.y() / resolution_m_))};
 }
 
-bool ProbabilityGrid::mean_hit(int ix, int iy, Eigen::Vector2d* mean) const {
-  if (ix < x0_ || iy < y0_ || ix >= x0_ + width_ || iy >= y0_ + height_) return false;
-  const std::size_t i = index(ix, iy);
-  if (hit_count_[i] == 0) return false;
-  *mean = Eigen::Vector2d(ix * resolution_m_, iy * resolution_m_) + (hit_sum_[i] / hit_count_[i]).cast<double>();
-  return true;
+const ProbabilityGrid::Tile* ProbabilityGrid::tile(int ix, int iy) const {
+  const int tx = tile_coord(ix) - tx0_, ty = tile_coord(iy) - ty0_;
+  if (tx < 0 || ty < 0 || tx >= tiles_x_ || ty >= tiles_y_) return nullptr;
+  const std::int32_t t = tile_index_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x_) + static_cast<std::size_t>(tx)];
+  return t < 0 ? nullptr : tiles_[static_cast<std::size_t>(t)].get();
 }
 
-bool ProbabilityGrid::observed(int ix, int iy) const {
-  if (ix < x0_ || iy < y0_ || ix >= x0_ + width_ || iy >= y0_ + height_) return false;
-  return observed_[index(ix, iy)] != 0;
+ProbabilityGrid::Tile& ProbabilityGrid::tile_or_add(int ix, int iy) {
+  const int tx = tile_coord(ix) - tx0_, ty = tile_coord(iy) - ty0_;
+  std::int32_t& t = tile_index_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x_) + static_cast<std::size_t>(tx)];
+  if (t < 0) {
+    t = static_cast<std::int32_t>(tiles_.size());
+    tiles_.push_back(std::make_unique<Tile>());
+    if (keep_hit_means_) tiles_.back()->hits = std::make_unique<Tile::Hits>();
+  }
+  return *tiles_[static_cast<std::size_t>(t)];
 }
 
-float ProbabilityGrid::log_odds(int ix, int iy) const {
-  if (ix < x0_ || iy < y0_ || ix >= x0_ + width_ || iy >= y0_ + height_) return 0.0f;
-  return log_odds_[index(ix, iy)];
+void ProbabilityGrid::cover_tiles(int tx_lo, int ty_lo, int tx_hi, int ty_hi) {
+  if (tiles_x_ > 0 && tx_lo >= tx0_ && ty_lo >= ty0_ && tx_hi < tx0_ + tiles_x_ && ty_hi < ty0_ + tiles_y_) return;
+  // Only the tile index is copied (one entry per tile), never the cells.
+  const int nx0 = tiles_x_ ? std::min(tx0_, tx_lo) : tx_lo, ny0 = tiles_y_ ? std::min(ty0_, ty_lo) : ty_lo;
+  const int nx1 = tiles_x_ ? std::max(tx0_ + tiles_x_ - 1, tx_hi) : tx_hi, ny1 = tiles_y_ ? std::max(ty0_ + tiles_y_ - 1, ty_hi) : ty_hi;
+  const int nw = nx1 - nx0 + 1, nh = ny1 - ny0 + 1;
+  std::vector<std::int32_t> index(static_cast<std::size_t>(nw) * static_cast<std::size_t>(nh), -1);
+  for (int y = 0; y < tiles_y_; ++y)
+    for (int x = 0; x < tiles_x_; ++x)
+      index[static_cast<std::size_t>(y + ty0_ - ny0) * nw + (x + tx0_ - nx0)] = tile_index_[static_cast<std::size_t>(y) * tiles_x_ + x];
+  tile_index_.swap(index);
+  tx0_ = nx0;
+  ty0_ = ny0;
+  tiles_x_ = nw;
+  tiles_y_ = nh;
 }
 
 void ProbabilityGrid::grow_to(int ix, int iy) {
   if (width_ > 0 && ix >= x0_ && iy >= y0_ && ix < x0_ + width_ && iy < y0_ + height_) return;
-  // Grow with a margin so a moving robot does not reallocate every scan.
+  // The bounds a dense grid grown with a margin would have (what the maps
+  // and fields built from this grid cover), so tiling changes no output.
   const int margin = 64;
-  int nx0 = width_ ? std::min(x0_, ix - margin) : ix - margin;
-  int ny0 = width_ ? std::min(y0_, iy - margin) : iy - margin;
-  int nx1 = width_ ? std::max(x0_ + width_, ix + margin) : ix + margin;
-  int ny1 = width_ ? std::max(y0_ + height_, iy + margin) : iy + margin;
-  const int nw = nx1 - nx0, nh = ny1 - ny0;
-  std::vector<float> lo(static_cast<std::size_t>(nw) * nh, 0.0f);
-  std::vector<std::uint8_t> ob(lo.size(), 0);
-  std::vector<std::uint32_t> lu(lo.size(), 0);
-  std::vector<Eigen::Vector2f> hs(lo.size(), Eigen::Vector2f::Zero());
-  std::vector<std::uint16_t> hc(lo.size(), 0);
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
-      const std::size_t from = static_cast<std::size_t>(y) * width_ + x;
-      const std::size_t to = static_cast<std::size_t>(y + y0_ - ny0) * nw + (x + x0_ - nx0);
-      lo[to] = log_odds_[from];
-      ob[to] = observed_[from];
-      lu[to] = last_update_[from];
-      hs[to] = hit_sum_[from];
-      hc[to] = hit_count_[from];
-    }
+  const int nx0 = width_ ? std::min(x0_, ix - margin) : ix - margin;
+  const int ny0 = width_ ? std::min(y0_, iy - margin) : iy - margin;
+  const int nx1 = width_ ? std::max(x0_ + width_, ix + margin) : ix + margin;
+  const int ny1 = width_ ? std::max(y0_ + height_, iy + margin) : iy + margin;
   x0_ = nx0;
   y0_ = ny0;
-  width_ = nw;
-  height_ = nh;
-  log_odds_.swap(lo);
-  observed_.swap(ob);
-  last_update_.swap(lu);
-  hit_sum_.swap(hs);
-  hit_count_.swap(hc);
+  width_ = nx1 - nx0;
+  height_ = ny1 - ny0;
+  cover_tiles(tile_coord(x0_), tile_coord(y0_), tile_coord(x0_ + width_ - 1), tile_coord(y0_ + height_ - 1));
 }
 
-void ProbabilityGrid::add(int ix, int iy, float delta) {
-  const std::size_t i = index(ix, iy);
-  if (last_update_[i] == scan_counter_) return;  // a cell counts once per scan
-  last_update_[i] = scan_counter_;
-  log_odds_[i] = std::clamp(log_odds_[i] + delta, update_.min_log_odds, update_.max_log_odds);
-  observed_[i] = 1;
+bool ProbabilityGrid::mean_hit(int ix, int iy, Eigen::Vector2d* mean) const {
+  const Tile* t = tile(ix, iy);
+  const int i = in_tile(ix, iy);
+  if (!t || !t->hits || t->hits->count[i] == 0) return false;
+  *mean = Eigen::Vector2d(ix * resolution_m_, iy * resolution_m_) + (t->hits->sum[i] / t->hits->count[i]).cast<double>();
+  return true;
+}
+
+bool ProbabilityGrid::observed(int ix, int iy) const {
+  const Tile* t = tile(ix, iy);
+  return t && t->observed[in_tile(ix, iy)] != 0;
+}
+
+float ProbabilityGrid::log_odds(int ix, int iy) const {
+  const Tile* t = tile(ix, iy);
+  return t ? t->log_odds[in_tile(ix, iy)] : 0.0f;
+}
+
+void ProbabilityGrid::add(Tile& t, int i, float delta) {
+  if (t.last_update[i] == scan_counter_) return;  // a cell counts once per scan
+  t.last_update[i] = scan_counter_;
+  t.log_odds[i] = std::clamp(t.log_odds[i] + delta, update_.min_log_odds, update_.max_log_odds);
+  t.observed[i] = 1;
 }
 
 bool ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& hits,
@@ -79,7 +112,6 @@ bool ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Ei
     return std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= kMaxCoordinateM && std::abs(p.y()) <= kMaxCoordinateM;
   };
   if (!sane(origin)) return false;
-  // Grow once to the scan's bounding box.
   Eigen::Vector2i lo = cell_of(origin), hi = lo;
   for (const auto* list : {&hits, &no_return_ends})
     for (const auto& p : *list) {
@@ -88,8 +120,8 @@ bool ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Ei
       lo = lo.cwiseMin(c);
       hi = hi.cwiseMax(c);
     }
-  // The grid it would grow to (the scan's box, the grid's, and grow_to's
-  // margin) must stay within the cell budget.
+  // The bounds it would grow to (the scan's box, the grid's, and grow_to's
+  // margin) must stay within the cell budget: that also bounds the tiles.
   Eigen::Vector2i all_lo = lo, all_hi = hi;
   if (width_ > 0) {
     all_lo = all_lo.cwiseMin(Eigen::Vector2i(x0_, y0_));
@@ -103,11 +135,12 @@ bool ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Ei
   // scan does not erase it.
   for (const auto& p : hits) {
     const Eigen::Vector2i c = cell_of(p);
-    add(c.x(), c.y(), update_.hit_log_odds);
-    const std::size_t i = index(c.x(), c.y());
-    if (hit_count_[i] < 60000) {  // the mean is settled long before
-      hit_sum_[i] += (p - Eigen::Vector2d(c.x() * resolution_m_, c.y() * resolution_m_)).cast<float>();
-      ++hit_count_[i];
+    Tile& t = tile_or_add(c.x(), c.y());
+    const int i = in_tile(c.x(), c.y());
+    add(t, i, update_.hit_log_odds);
+    if (t.hits && t.hits->count[i] < 60000) {  // the mean is settled long before
+      t.hits->sum[i] += (p - Eigen::Vector2d(c.x() * resolution_m_, c.y() * resolution_m_)).cast<float>();
+      ++t.hits->count[i];
     }
   }
   // Misses along each ray by a DDA walk (Amanatides & Woo), excluding the end cell.
@@ -128,8 +161,10 @@ bool ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Ei
     // wall itself at grazing incidence.
     const int max_steps = std::abs(goal.x() - c.x()) + std::abs(goal.y() - c.y()) - 1;
     for (int s = 0; s < max_steps && c != goal; ++s) {
-      if (stop_at_occupied && log_odds_[index(c.x(), c.y())] > 0.0f) return false;
-      add(c.x(), c.y(), update_.miss_log_odds);
+      Tile& t = tile_or_add(c.x(), c.y());
+      const int i = in_tile(c.x(), c.y());
+      if (stop_at_occupied && t.log_odds[i] > 0.0f) return false;
+      add(t, i, update_.miss_log_odds);
       if (tx < ty) { tx += inv_x; c.x() += sx; } else { ty += inv_y; c.y() += sy; }
     }
     return true;
@@ -137,9 +172,18 @@ bool ProbabilityGrid::insert(const Eigen::Vector2d& origin, const std::vector<Ei
   for (const auto& p : hits) trace(p, false);
   for (const auto& p : no_return_ends) {
     const Eigen::Vector2i c = cell_of(p);
-    if (trace(p, true) && log_odds_[index(c.x(), c.y())] <= 0.0f) add(c.x(), c.y(), update_.miss_log_odds);
+    if (!trace(p, true)) continue;
+    Tile& t = tile_or_add(c.x(), c.y());
+    const int i = in_tile(c.x(), c.y());
+    if (t.log_odds[i] <= 0.0f) add(t, i, update_.miss_log_odds);
   }
   return true;
+}
+
+std::size_t ProbabilityGrid::memory_bytes() const {
+  std::size_t bytes = tile_index_.capacity() * sizeof(std::int32_t) + tiles_.capacity() * sizeof(tiles_[0]);
+  for (const auto& t : tiles_) bytes += sizeof(Tile) + (t->hits ? sizeof(Tile::Hits) : 0);
+  return bytes;
 }
 
 hal::OccupancyGrid ProbabilityGrid::to_occupancy_grid() const {
@@ -149,12 +193,23 @@ hal::OccupancyGrid ProbabilityGrid::to_occupancy_grid() const {
   g.height = height_;
   g.origin.x_m = x0_ * resolution_m_;
   g.origin.y_m = y0_ * resolution_m_;
-  g.cells.assign(static_cast<std::size_t>(width_) * height_, -1);
+  g.cells.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), -1);
   const float occ = std::log(0.65f / 0.35f), fre = std::log(0.35f / 0.65f);
-  for (std::size_t i = 0; i < g.cells.size(); ++i) {
-    if (!observed_[i]) continue;
-    g.cells[i] = log_odds_[i] > occ ? 100 : log_odds_[i] < fre ? 0 : -1;
-  }
+  for (int ty = 0; ty < tiles_y_; ++ty)
+    for (int tx = 0; tx < tiles_x_; ++tx) {
+      const std::int32_t k = tile_index_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
+      if (k < 0) continue;
+      const Tile& t = *tiles_[static_cast<std::size_t>(k)];
+      for (int y = 0; y < kTileCells; ++y)
+        for (int x = 0; x < kTileCells; ++x) {
+          const int i = y * kTileCells + x;
+          if (!t.observed[i]) continue;
+          const int col = (tx0_ + tx) * kTileCells + x - x0_, row = (ty0_ + ty) * kTileCells + y - y0_;
+          if (col < 0 || row < 0 || col >= width_ || row >= height_) continue;  // (observed cells lie inside)
+          g.cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(col)] =
+              t.log_odds[i] > occ ? 100 : t.log_odds[i] < fre ? 0 : -1;
+        }
+    }
   return g;
 }
 
