@@ -161,6 +161,33 @@ TEST(ProbabilityGridNoReturn, ClearsUpToAKnownWallNotThroughIt) {
   EXPECT_LT(open.log_odds(far.x(), far.y()), -0.5f);
 }
 
+// Issue 15: memory follows what was observed, not the bounding box. Two
+// rooms 300 m apart make bounds of some 6,000 x 200 cells; only the tiles the
+// rays crossed are held, and the output map covers the bounds as before.
+TEST(ProbabilityGridTiles, MemoryFollowsTheObservedAreaNotItsBounds) {
+  ProbabilityGrid grid(0.05);
+  std::vector<Eigen::Vector2d> ring;
+  for (int k = 0; k < 360; ++k) ring.emplace_back(3.0 * std::cos(k * M_PI / 180.0), 3.0 * std::sin(k * M_PI / 180.0));
+  std::vector<Eigen::Vector2d> far_ring;
+  for (const auto& p : ring) far_ring.push_back(p + Eigen::Vector2d(300.0, 0.0));
+  for (int k = 0; k < 4; ++k) {  // four scans each: free and occupied beyond doubt
+    ASSERT_TRUE(grid.insert({0, 0}, ring));
+    ASSERT_TRUE(grid.insert({300.0, 0.0}, far_ring));
+  }
+  const long long cells = static_cast<long long>(grid.size().x()) * grid.size().y();
+  ASSERT_GT(cells, 6000LL * 100LL);
+  // A dense grid held 19 bytes a cell (log-odds, flags, scan stamps, hit means).
+  EXPECT_LT(static_cast<double>(grid.memory_bytes()), 0.05 * 19.0 * static_cast<double>(cells));
+  const hal::OccupancyGrid map = grid.to_occupancy_grid();
+  EXPECT_EQ(static_cast<long long>(map.cells.size()), cells);
+  const Eigen::Vector2i wall = grid.cell_of({303.0, 0.0}), centre = grid.cell_of({300.2, 0.1});
+  EXPECT_EQ(map.at(wall.x() - grid.min_cell().x(), wall.y() - grid.min_cell().y()), 100);
+  EXPECT_EQ(map.at(centre.x() - grid.min_cell().x(), centre.y() - grid.min_cell().y()), 0);
+  // Between the rooms nothing was observed.
+  const Eigen::Vector2i between = grid.cell_of({150.0, 0.0});
+  EXPECT_FALSE(grid.observed(between.x(), between.y()));
+}
+
 TEST(ScanGraph, InvalidScansAreCountedNotFatal) {
   Rig rig(cluttered_room());
   std::vector<hal::LaserScan> scans;
