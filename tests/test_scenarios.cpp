@@ -7,6 +7,10 @@
 
 #include "aimbot/eval/metrics_report.hpp"
 #include "aimbot/hal/error.hpp"
+#include "aimbot/hal/robot_description.hpp"
+#include "aimbot/sim/simulator.hpp"
+#include "aimbot/sim/world.hpp"
+#include "mission_timeline.hpp"
 #include "run_scenario.hpp"
 #include "scenario.hpp"
 #include "test_util.hpp"
@@ -145,3 +149,32 @@ TEST(Scenario, MissionNeedsSlamAndItsKeysAreChecked) {
 
 }  // namespace
 }  // namespace aimbot::tools
+
+// Issue 14: a door shut for good during a mission closes what lies behind it
+// in the area a complete exploration is scored against; one shut for a while
+// does not (the robot can come back for it).
+TEST(ReachableArea, ADoorShutForGoodClosesTheRoomBehindIt) {
+  const auto world = aimbot::sim::load_world(std::string(AIMBOT_SOURCE_DIR) + "/worlds/apartment.sdf");
+  const auto robot = aimbot::hal::load_robot_description(std::string(AIMBOT_SOURCE_DIR) + "/robot/aimbot.urdf");
+  const aimbot::hal::Pose2 start{1.0, 4.75, 0.0};
+  auto area_with = [&](double duration_s) {
+    aimbot::sim::SimConfig config;
+    aimbot::sim::Fault door;
+    door.kind = aimbot::sim::FaultKind::kDoorClosed;
+    door.at_s = 30.0;
+    door.duration_s = duration_s;
+    door.at_m = Eigen::Vector2d(6.5, 5.5);  // hallway-bathroom
+    config.faults.faults.push_back(door);
+    const aimbot::sim::Simulator sim(world, robot, config, start);
+    return aimbot::tools::reachable_free_area(sim, robot, start);
+  };
+  auto in_area = [](const aimbot::hal::OccupancyGrid& g, double x, double y) {
+    const int c = static_cast<int>(std::floor((x - g.origin.x_m) / g.resolution_m));
+    const int r = static_cast<int>(std::floor((y - g.origin.y_m) / g.resolution_m));
+    return g.at(c, r) == 0;
+  };
+  const auto shut = area_with(0.0), for_a_while = area_with(60.0);
+  EXPECT_FALSE(in_area(shut, 6.5, 7.4));       // the bathroom
+  EXPECT_TRUE(in_area(shut, 10.0, 7.6));       // bedroom 2, through its own door
+  EXPECT_TRUE(in_area(for_a_while, 6.5, 7.4));
+}

@@ -10,7 +10,17 @@
 namespace aimbot::tools {
 
 hal::OccupancyGrid reachable_free_area(const sim::Simulator& sim, const hal::RobotDescription& robot, const hal::Pose2& start) {
-  const hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
+  hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
+  for (const sim::Fault& f : sim.faults().faults) {
+    if (f.kind != sim::FaultKind::kDoorClosed || std::isfinite(f.end_s())) continue;
+    // The door's post (faults.hpp: as wide as the doorway), into the grid.
+    const double r = 0.5 * f.width_m;
+    for (int row = 0; row < body.height; ++row)
+      for (int col = 0; col < body.width; ++col) {
+        const Eigen::Vector2d c(body.origin.x_m + (col + 0.5) * body.resolution_m, body.origin.y_m + (row + 0.5) * body.resolution_m);
+        if ((c - f.at_m).norm() <= r) body.at(col, row) = 100;
+      }
+  }
   const eval::TruthPaths paths(body, robot.body_radius_m);
   return paths.reachable_area(Eigen::Vector2d(start.x_m, start.y_m), robot.body_radius_m);
 }

@@ -20,7 +20,9 @@
 namespace aimbot::tools {
 
 // Where the body can be (table tops block it), swept by its radius, from
-// the true start: the area a complete exploration knows.
+// the true start: the area a complete exploration knows. A door shut for
+// good (a door_closed fault without duration_s) closes what lies behind it;
+// one shut for a while does not (the robot can come back).
 hal::OccupancyGrid reachable_free_area(const sim::Simulator& sim, const hal::RobotDescription& robot, const hal::Pose2& start);
 
 class MissionTimeline {

@@ -116,6 +116,7 @@ class Simulator : public hal::Backend {
   }
   std::size_t frames_taken() const { return frames_taken_; }
   const Scene& scene() const { return scene_; }
+  const FaultSchedule& faults() const { return config_.faults; }
   const hal::RobotDescription& robot() const { return robot_; }
 
   struct Views;  // HAL adapters (defined in simulator.cpp)
