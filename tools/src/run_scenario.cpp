@@ -228,11 +228,13 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
                              judge_state(sc, config.seed, sim, program, observer, *timeline, scoring.get(), resume ? &resume->judge : nullptr,
                                          std::chrono::duration<double>(Clock::now() - wall_start).count()));
     }
-    if (sim.frames_taken() != frames_seen) {
+    // (A resumed simulator counts the frames before the restart but holds none.)
+    if (sim.frames_taken() != frames_seen && sim.last_rendered_frame()) {
       frames_seen = sim.frames_taken();
       frames.write(*sim.last_rendered_frame());
+      if (scoring) scoring->rendered(*sim.last_rendered_frame(), sim.true_T_world_camera_at_last_frame());
     }
-    if (scoring && observer.scan_saved_now()) scoring->record(*sim.last_rendered_frame(), sim.true_T_world_camera_at_last_frame());
+    if (scoring) scoring->saved(program.saved_scan_stamps());
     if (!kidnapped && sc.kidnap.at_s >= 0 && sim.time() >= sc.kidnap.at_s) {
       kidnapped = true;  // the simulator carried the robot away
       observer.kidnapped();
@@ -240,7 +242,8 @@ eval::MetricsReport run_scenario(const Scenario& sc, const RunOptions& opt) {
     }
   }
   progress.finish();
-  program.finish();
+  program.finish();  // (writes the frames it still held)
+  if (scoring) scoring->saved(program.saved_scan_stamps());
   if (recorder) recorder->close();  // InputError when the bag could not be written
   observer.close();
 

@@ -1,5 +1,6 @@
 #include "scan_session.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -52,6 +53,20 @@ void ScanScoring::record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T
   truth_.push_back(T_world_camera_true);
   truth_camera_.true_depth(*scene_, T_world_camera_true, true_depth_);
   visibility_.add_frame(frame, true_depth_, T_world_camera_true);
+}
+
+void ScanScoring::rendered(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_world_camera_true) {
+  recent_.emplace_back(frame, T_world_camera_true);
+  if (recent_.size() > 32) recent_.pop_front();
+}
+
+void ScanScoring::saved(const std::vector<hal::Stamp>& saved_stamps) {
+  for (; saved_seen_ < saved_stamps.size(); ++saved_seen_) {
+    const hal::Stamp stamp = saved_stamps[saved_seen_];
+    const auto it = std::find_if(recent_.begin(), recent_.end(), [&](const auto& f) { return f.first.stamp == stamp; });
+    AIMBOT_CHECK(it != recent_.end(), "a saved scan's frame is among the frames rendered lately");
+    record(it->first, it->second);
+  }
 }
 
 void ScanScoring::restore(const std::vector<Eigen::Isometry3d>& truth, const std::vector<std::uint8_t>& seen) {

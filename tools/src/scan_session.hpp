@@ -7,6 +7,7 @@
 #pragma once
 
 #include <optional>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,14 @@ class ScanScoring {
 
   // One frame the robot saved as a scan, as rendered, with its true pose.
   void record(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_world_camera_true);
+  // The robot saves a frame a few LiDAR scans after it was rendered (once
+  // its SLAM vouches for the pose), so the judge keeps the frames rendered
+  // lately and pairs each saved scan with its frame by stamp.
+  void rendered(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_world_camera_true);
+  // The stamps of every scan the robot saved so far (in order): those not
+  // yet recorded are recorded now. A stamp whose frame is no longer held is
+  // an internal error (the robot held a frame far longer than it may).
+  void saved(const std::vector<hal::Stamp>& saved_stamps);
   std::size_t scans() const { return truth_.size(); }
   // For a run that continues this one (run_checkpoint.hpp): each scan's
   // true pose and the surface samples seen so far; restore() throws
@@ -80,6 +89,8 @@ class ScanScoring {
 
  private:
   ReconstructionRun run_;
+  std::deque<std::pair<hal::RgbdFrame, Eigen::Isometry3d>> recent_;  // rendered lately, oldest first
+  std::size_t saved_seen_ = 0;
   std::string scans_dir_, out_dir_;
   const sim::Scene* scene_;
   sim::RgbdModel truth_camera_;  // the same rays as the camera, exact depth

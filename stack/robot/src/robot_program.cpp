@@ -148,7 +148,7 @@ void RobotProgram::read_sensors() {
     last_scan_ = scan;
     localizer_.add_scan(*scan);
     if (log_) log_->scan(*scan);
-    commit_held_shot();
+    commit_held_shots();
     // The costmaps serve the robot's own driving only.
     if (config_.drive) {
       const hal::Pose2 T_odom_base = localizer_.T_odom_base();
@@ -169,12 +169,12 @@ void RobotProgram::read_sensors() {
       }
       const bool wanted = config_.scans.mode == ScanSaving::kEveryFrame ||
                           (config_.scans.mode == ScanSaving::kRequested && capture_requested_ && frame->stamp >= capture_requested_at_s_);
-      if (wanted && !held_shot_) {
-        if (localizer_.vouched_until_s() >= frame->stamp) {
+      if (wanted) {
+        if (held_shots_.empty() && localizer_.vouched_until_s() >= frame->stamp) {
           save_scan(*frame, T_map_camera(*frame));
           capture_requested_ = false;
-        } else {
-          held_shot_ = HeldShot{*frame, T_map_camera(*frame)};
+        } else if (config_.scans.mode == ScanSaving::kEveryFrame || held_shots_.empty()) {
+          held_shots_.push_back({*frame, T_map_camera(*frame)});
           localizer_.check_soon();
         }
       }
@@ -187,23 +187,25 @@ Eigen::Isometry3d RobotProgram::T_map_camera(const hal::RgbdFrame& frame) const 
   return T_3d(localizer_.T_map_base()) * T_footprint_base * frame.T_base_camera;
 }
 
-void RobotProgram::commit_held_shot() {
-  if (!held_shot_) return;
+void RobotProgram::commit_held_shots(bool at_end) {
+  if (held_shots_.empty()) return;
   if (!localizer_.localized()) {
-    // Carried away before a scan vouched for it: the shot's pose is wrong.
-    held_shot_.reset();
+    // Carried away before a scan vouched for them: their poses are wrong.
+    held_shots_.clear();
     return;
   }
-  if (localizer_.vouched_until_s() < held_shot_->frame.stamp) return;
-  save_scan(held_shot_->frame, held_shot_->T_map_camera);
-  held_shot_.reset();
-  capture_requested_ = false;
+  while (!held_shots_.empty() && (at_end || localizer_.vouched_until_s() >= held_shots_.front().frame.stamp)) {
+    save_scan(held_shots_.front().frame, held_shots_.front().T_map_camera);
+    held_shots_.pop_front();
+    capture_requested_ = false;
+  }
 }
 
 void RobotProgram::save_scan(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_map_camera) {
   io::write_scan(config_.scans.folder, config_.scans.epoch_unix_s + frame.stamp, rgbd_to_cloud(frame, 1, config_.scans.depth_smoothing),
                  T_map_camera);
   ++scans_saved_;
+  saved_scan_stamps_.push_back(frame.stamp);
 }
 
 void RobotProgram::refresh_slam_map() {
@@ -338,6 +340,7 @@ std::optional<hal::OccupancyGrid> RobotProgram::current_map() const {
 
 void RobotProgram::finish() {
   if (config_.drive && io_.drive) io_.drive->command(hal::Twist2{});
+  commit_held_shots(true);
   localizer_.finish();
 }
 

@@ -14,6 +14,7 @@
 // at run time nothing throws on data: navigation ends in typed failures.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -94,6 +95,8 @@ class RobotProgram : private RobotActions {
   const costmap::GlobalCostmap& global_costmap() const { return global_; }
   const costmap::LocalCostmap& local_costmap() const { return local_; }
   std::size_t scans_saved() const { return scans_saved_; }
+  // The camera stamp of each scan saved, in order.
+  const std::vector<hal::Stamp>& saved_scan_stamps() const { return saved_scan_stamps_; }
   // The map the robot navigates in (saved, or its SLAM map), map frame.
   std::optional<hal::OccupancyGrid> current_map() const;
   // When the global costmap's static layer last changed (a saved map is
@@ -110,10 +113,11 @@ class RobotProgram : private RobotActions {
   void refresh_slam_map();
   void save_scan(const hal::RgbdFrame& frame, const Eigen::Isometry3d& T_map_camera);
   Eigen::Isometry3d T_map_camera(const hal::RgbdFrame& frame) const;
-  // A requested shot is written once the localizer vouches for its pose (a
-  // scan after it fitted the map); dropped if the robot turns out lost (the
-  // tour asks again).
-  void commit_held_shot();
+  // A camera frame to save is written once the localizer vouches for its
+  // pose (a scan after it fitted the map); dropped if the robot turns out
+  // lost (the tour asks again). At the end (finish) the frames still held
+  // are written unless the robot is lost.
+  void commit_held_shots(bool at_end = false);
   void point_camera(double pan_rad, double tilt_rad) override;
   bool camera_still() const override;
   bool capture_pending() const override { return capture_requested_; }
@@ -146,11 +150,12 @@ class RobotProgram : private RobotActions {
   hal::Stamp capture_requested_at_s_ = 0.0;
   double pan_target_rad_ = 0.0, tilt_target_rad_ = 0.0;
   std::size_t scans_saved_ = 0;
+  std::vector<hal::Stamp> saved_scan_stamps_;
   struct HeldShot {
     hal::RgbdFrame frame;
     Eigen::Isometry3d T_map_camera;
   };
-  std::optional<HeldShot> held_shot_;
+  std::deque<HeldShot> held_shots_;  // oldest first
   int checkpoint_sequence_ = 0, resumes_ = 0;
   hal::Stamp last_checkpoint_s_ = -1e9;
   std::optional<TourProgress> checkpointed_;
