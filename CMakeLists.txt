@@ -34,6 +34,17 @@ function(aimbot_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wno-error=maybe-uninitialized)
 endfunction()
 
+# AddressSanitizer + UndefinedBehaviorSanitizer on every target of ours
+# (tools/test_sanitizers.sh; issue 14 part 4). Debian's libraries (PCL,
+# OpenCV, Embree, Bullet, rosbag, Cyclone DDS, ...) are not instrumented:
+# only their crashes and leaks show. UB stops the process, it is not a
+# message among the test output.
+option(AIMBOT_SANITIZE "Build with -fsanitize=address,undefined (GCC's libasan and libubsan)" OFF)
+if(AIMBOT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 enable_testing()
 set(AIMBOT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real public data (tests skip when absent)")
 

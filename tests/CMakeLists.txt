@@ -1,17 +1,30 @@
 # Unit and integration tests (GoogleTest), scenario tests and layering checks.
 include(GoogleTest)
 
+# Every test's TIMEOUT (600 s unless its PROPERTIES say) times this factor:
+# instrumented builds (tools/test_sanitizers.sh) run several times slower.
+set(AIMBOT_TEST_TIMEOUT_FACTOR 1 CACHE STRING "Multiplies every unit test's timeout")
+
 # aimbot_test(NAME SOURCE... [PROPERTIES KEY VALUE...]): PROPERTIES are added
 # to (and override) the defaults of every test case, e.g. LABELS or TIMEOUT.
 function(aimbot_test name)
   cmake_parse_arguments(ARG "" "" "PROPERTIES" ${ARGN})
+  set(timeout 600)
+  list(FIND ARG_PROPERTIES TIMEOUT at)
+  if(at GREATER -1)
+    math(EXPR value_at "${at} + 1")
+    list(GET ARG_PROPERTIES ${value_at} timeout)
+    list(REMOVE_AT ARG_PROPERTIES ${at} ${value_at})
+  endif()
+  math(EXPR timeout "${timeout} * ${AIMBOT_TEST_TIMEOUT_FACTOR}")
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     AIMBOT_DATA_DIR_DEFAULT="${AIMBOT_DATA_DIR}")
   aimbot_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} ${ARG_PROPERTIES})
+  set_property(GLOBAL APPEND PROPERTY AIMBOT_UNIT_TESTS ${name})
 endfunction()
 
 aimbot_test(test_io test_map_io.cpp test_tum.cpp)
@@ -168,3 +181,9 @@ add_subdirectory(fuzz)  # fuzz targets for every parser, test_fuzz, libFuzzer (i
 # writes, and a simulated run recorded then replayed into the same program.
 aimbot_test(test_record_replay test_robot_bag.cpp test_record_replay.cpp)
 target_link_libraries(test_record_replay PRIVATE aimbot_hal_replay aimbot_sim aimbot_stack_robot)
+
+# `unit_tests`: every test executable and what its tests run (aimbot,
+# dds_peer), not the benchmarks: what tools/test_sanitizers.sh builds.
+get_property(aimbot_unit_tests GLOBAL PROPERTY AIMBOT_UNIT_TESTS)
+add_custom_target(unit_tests)
+add_dependencies(unit_tests ${aimbot_unit_tests} test_fuzz)

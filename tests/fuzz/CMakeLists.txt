@@ -40,7 +40,8 @@ target_compile_definitions(test_fuzz PRIVATE
   AIMBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   AIMBOT_FUZZ_FAILURES_DEFAULT="${CMAKE_BINARY_DIR}/fuzz_failures")
 aimbot_warnings(test_fuzz)
-gtest_discover_tests(test_fuzz DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+math(EXPR aimbot_fuzz_timeout "600 * ${AIMBOT_TEST_TIMEOUT_FACTOR}")
+gtest_discover_tests(test_fuzz DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${aimbot_fuzz_timeout})
 # The long run: the same binary, 100 times the mutations (about half an hour
 # on one core, most of it in libsdformat, some 60 ms per world).
 add_test(NAME benchmark.fuzz COMMAND test_fuzz)
