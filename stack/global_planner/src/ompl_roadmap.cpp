@@ -20,6 +20,12 @@ QueryRoadmap::QueryRoadmap(const ob::SpaceInformationPtr& si, OmplContext* ctx) 
   });
 }
 
+// OMPL 1.5's ~LazyPRM() frees no milestone state (only clear() does, through
+// freeMemory()): every roadmap leaked its samples, 16 bytes each (found by
+// LeakSanitizer, tools/test_sanitizers.sh: 15001 states in
+// test_global_planner).
+QueryRoadmap::~QueryRoadmap() { freeMemory(); }
+
 void QueryRoadmap::grow(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   ob::State* work = si_->allocState();

@@ -27,6 +27,7 @@ namespace aimbot::stack::global_planner {
 class QueryRoadmap final : public ompl::geometric::LazyPRMstar {
  public:
   QueryRoadmap(const ob::SpaceInformationPtr& si, OmplContext* ctx);
+  ~QueryRoadmap() override;  // frees every milestone's state
   void grow(const ob::PlannerTerminationCondition& ptc);
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override;
 
