@@ -5,6 +5,7 @@ add_library(aimbot_stack_robot
   src/scan_tour.cpp
   src/robot_program.cpp
   src/robot_program_resume.cpp
+  src/robot_program_shots.cpp
   src/robot_config_yaml.cpp
   src/mission.cpp
   src/checkpoint.cpp

@@ -90,9 +90,6 @@ void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_la
   if (odom && last_odom_) increment = between(*last_odom_, *odom);
   const hal::Pose2 predicted = scans_.empty() ? hal::Pose2{} : compose(last_pose_, increment);
 
-  hal::Pose2 T_map_scan = predicted;
-  MatchResult local;
-  int matched = -1;
   // Scans are matched once the robot moved match_distance_m (a couple of
   // cells) since the last match; the others follow odometry. Matching every
   // scan of a 25 Hz LiDAR (2 cm apart, under one cell) lets sparse far points
@@ -102,74 +99,44 @@ void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_la
     const hal::Pose2 d = between(from, predicted);
     return std::hypot(d.x_m, d.y_m) >= dist_m || std::abs(d.yaw_rad) >= angle_rad;
   };
-  const bool moved_enough = last_keyframe_ < 0 || moved(node_pose(last_keyframe_), options_.keyframe_distance_m,
-                                                        options_.keyframe_angle_rad);
-  bool match_now = moved_enough || !last_matched_ || moved(*last_matched_, options_.match_distance_m, options_.match_angle_rad);
-  bool keyframe = moved_enough;
+  Placement p;
+  p.T_map_scan = predicted;
+  p.keyframe = last_keyframe_ < 0 || moved(node_pose(last_keyframe_), options_.keyframe_distance_m, options_.keyframe_angle_rad);
+  p.match_now = p.keyframe || !last_matched_ || moved(*last_matched_, options_.match_distance_m, options_.match_angle_rad);
   const std::vector<Eigen::Vector2d> match_points = thin(rec.points, options_.resolution_m);
+  bool placed = true;
   if (lost_) {
     const std::optional<Relocalization> found = try_relocalize(match_points, predicted, scan.stamp);
-    if (!found) {
-      // Dead reckoning; the scan enters neither the map nor the trajectory.
+    if (found) {
+      p = {found->T_map_scan, found->match, found->submap, true, true};
+      skip_odometry_edge_ = true;
+    } else {
       ++stats_.lost_scans;
-      if (!scans_.empty()) last_increment_ = between(last_pose_, predicted);
-      last_pose_ = predicted;
-      if (odom) last_odom_ = odom;
-      return;
+      placed = false;
     }
-    T_map_scan = found->T_map_scan;
-    local = found->match;
-    matched = found->submap;
-    keyframe = match_now = skip_odometry_edge_ = true;
   } else if (options_.local_matching && !active_.empty()) {
-    // A robot standing still is matched too, now and then, only to check
-    // that the map still fits (a robot carried away while it stood).
-    const bool verify = !match_now && options_.lost_after_failed_matches > 0 &&
-                        scan.stamp - last_match_stamp_s_ >= options_.verify_period_s;
-    if (match_now || verify) {
-      matched = active_.front();
-      const hal::Pose2 T_map_anchor = node_pose(submaps_[static_cast<std::size_t>(matched)]->anchor);
-      local = match_local(matched, match_points, predicted);
-      last_match_stamp_s_ = scan.stamp;
-      if (local.ok && local.score >= options_.min_local_score) {
-        if (match_now) T_map_scan = compose(T_map_anchor, local.pose);
-        failed_matches_ = 0;
-        scans_before_doubt_ = scans_.size() + 1;
-        last_fit_s_ = scan.stamp;
-      } else {
-        ++stats_.local_fallbacks;
-        local.ok = false;
-        // A scan that fits badly because it sees new ground keeps the
-        // prediction (and is a keyframe when due). One that puts walls where
-        // the map has seen open floor contradicts it: no keyframe (it would
-        // write the misfit into the submaps), and several in a row: lost.
-        const bool contradicts = options_.lost_after_failed_matches > 0 &&
-                                 contradiction(matched, match_points, predicted) >= options_.lost_min_contradiction;
-        if (!contradicts) failed_matches_ = 0;
-        else keyframe = false;
-        if (contradicts && ++failed_matches_ >= options_.lost_after_failed_matches) {
-          become_lost();
-          last_pose_ = predicted;
-          if (odom) last_odom_ = odom;
-          return;
-        }
-      }
-      if (!match_now) matched = -1;
-    }
+    placed = place_by_local_match(p, match_points, predicted, scan.stamp);
   }
-  if (match_now) last_matched_ = T_map_scan;
-  if (!scans_.empty()) last_increment_ = between(last_pose_, T_map_scan);
-  last_pose_ = T_map_scan;
+  if (!placed) {
+    // Lost: dead reckoning; the scan enters neither the map nor the trajectory.
+    if (!scans_.empty()) last_increment_ = between(last_pose_, predicted);
+    last_pose_ = predicted;
+    if (odom) last_odom_ = odom;
+    return;
+  }
+  if (p.match_now) last_matched_ = p.T_map_scan;
+  if (!scans_.empty()) last_increment_ = between(last_pose_, p.T_map_scan);
+  last_pose_ = p.T_map_scan;
   if (odom) last_odom_ = odom;
 
-  if (keyframe) {
+  if (p.keyframe) {
     scans_before_doubt_ = scans_.size() + 1;
     last_fit_s_ = scan.stamp;
-    add_keyframe(rec, T_map_scan, local, matched);
+    add_keyframe(rec, p.T_map_scan, p.local, p.matched);
     if (odom) keyframe_odom_.back() = *odom;
   } else {
     rec.keyframe = last_keyframe_;
-    rec.T_key_scan = between(node_pose(last_keyframe_), T_map_scan);
+    rec.T_key_scan = between(node_pose(last_keyframe_), p.T_map_scan);
   }
   scans_.push_back(std::move(rec));
   // An optimization inside add_keyframe may have moved the nodes: continue
@@ -178,20 +145,41 @@ void GraphSlam::add_scan(const hal::LaserScan& scan, const hal::Pose2& T_base_la
   last_pose_ = compose(node_pose(r.keyframe), r.T_key_scan);
 }
 
-double GraphSlam::contradiction(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& T_map_scan) const {
-  const Submap& sm = *submaps_[static_cast<std::size_t>(submap)];
-  if (!sm.grid || !sm.fine || points.empty()) return 0.0;
-  const hal::Pose2 T = between(node_pose(sm.anchor), T_map_scan);
-  constexpr float kFreeLogOdds = -0.619f;  // p < 0.35, as to_occupancy_grid's free
-  std::size_t against = 0;
-  for (const Eigen::Vector2d& p : points) {
-    const Eigen::Vector2i c = sm.grid->cell_of(apply(T, p));
-    // Seen free, and no surface within the field's reach (a point just off
-    // a wall is a small misalignment, not a contradiction).
-    if (sm.grid->observed(c.x(), c.y()) && sm.grid->log_odds(c.x(), c.y()) < kFreeLogOdds && sm.fine->at(c.x(), c.y()) <= 0.0f)
-      ++against;
+bool GraphSlam::place_by_local_match(Placement& p, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& predicted,
+                                     hal::Stamp stamp) {
+  // A robot standing still is matched too, now and then, only to check
+  // that the map still fits (a robot carried away while it stood).
+  const bool verify = !p.match_now && options_.lost_after_failed_matches > 0 &&
+                      stamp - last_match_stamp_s_ >= options_.verify_period_s;
+  if (!p.match_now && !verify) return true;
+  const int submap = active_.front();
+  const hal::Pose2 T_map_anchor = node_pose(submaps_[static_cast<std::size_t>(submap)]->anchor);
+  p.local = match_local(submap, points, predicted);
+  p.matched = p.match_now ? submap : -1;
+  last_match_stamp_s_ = stamp;
+  if (p.local.ok && p.local.score >= options_.min_local_score) {
+    if (p.match_now) p.T_map_scan = compose(T_map_anchor, p.local.pose);
+    failed_matches_ = 0;
+    scans_before_doubt_ = scans_.size() + 1;
+    last_fit_s_ = stamp;
+    return true;
   }
-  return static_cast<double>(against) / static_cast<double>(points.size());
+  ++stats_.local_fallbacks;
+  p.local.ok = false;
+  // A scan that fits badly because it sees new ground keeps the prediction
+  // (and is a keyframe when due). One that puts walls where the map has seen
+  // open floor contradicts it: no keyframe (it would write the misfit into
+  // the submaps), and several in a row: lost.
+  const bool contradicts = options_.lost_after_failed_matches > 0 &&
+                           contradiction(submap, points, predicted) >= options_.lost_min_contradiction;
+  if (!contradicts) {
+    failed_matches_ = 0;
+    return true;
+  }
+  p.keyframe = false;
+  if (++failed_matches_ < options_.lost_after_failed_matches) return true;
+  become_lost();
+  return false;
 }
 
 MatchResult GraphSlam::match_local(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& predicted) {
@@ -206,18 +194,6 @@ MatchResult GraphSlam::match_local(int submap, const std::vector<Eigen::Vector2d
                                         options_.local_rotation_weight, options_.local_prior_info);
   stats_.local_match_s += seconds_since(t_match);
   return m;
-}
-
-void GraphSlam::become_lost() {
-  lost_ = true;
-  ++stats_.lost_events;
-  relocalize_candidate_.reset();
-  last_relocalize_s_ = -1e18;
-  // The scans since the last one that fitted carry poses it cannot stand
-  // behind (the odometry's, across a jump it did not see): withdrawn, with
-  // this one. None of them is a keyframe (a failed match makes none).
-  stats_.lost_scans += scans_.size() - std::min(scans_.size(), scans_before_doubt_) + 1;
-  if (scans_before_doubt_ < scans_.size()) scans_.resize(scans_before_doubt_);
 }
 
 void GraphSlam::add_keyframe(ScanRecord& rec, const hal::Pose2& T_map_scan, const MatchResult& local, int matched) {

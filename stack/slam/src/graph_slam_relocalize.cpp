@@ -1,5 +1,6 @@
-// Lost and found: GraphSlam's search for where a lost robot is (see
-// GraphSlamOptions: lost_after_failed_matches, relocalize_*).
+// Lost and found: when GraphSlam calls itself lost and how it finds its
+// place again (see GraphSlamOptions: lost_after_failed_matches, relocalize_*).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -7,6 +8,35 @@
 #include "graph_slam_submap.hpp"
 
 namespace aimbot::stack {
+
+void GraphSlam::become_lost() {
+  lost_ = true;
+  ++stats_.lost_events;
+  relocalize_candidate_.reset();
+  last_relocalize_s_ = -1e18;
+  // The scans since the last one that fitted carry poses it cannot stand
+  // behind (the odometry's, across a jump it did not see): withdrawn, with
+  // this one. None of them is a keyframe (a failed match makes none).
+  stats_.lost_scans += scans_.size() - std::min(scans_.size(), scans_before_doubt_) + 1;
+  if (scans_before_doubt_ < scans_.size()) scans_.resize(scans_before_doubt_);
+}
+
+double GraphSlam::contradiction(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& T_map_scan) const {
+  const Submap& sm = *submaps_[static_cast<std::size_t>(submap)];
+  if (!sm.grid || !sm.fine || points.empty()) return 0.0;
+  const hal::Pose2 T = between(node_pose(sm.anchor), T_map_scan);
+  constexpr float kFreeLogOdds = -0.619f;  // p < 0.35, as to_occupancy_grid's free
+  std::size_t against = 0;
+  const double cs = std::cos(T.yaw_rad), sn = std::sin(T.yaw_rad);
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2i c = sm.grid->cell_of({cs * p.x() - sn * p.y() + T.x_m, sn * p.x() + cs * p.y() + T.y_m});
+    // Seen free, and no surface within the field's reach (a point just off
+    // a wall is a small misalignment, not a contradiction).
+    if (sm.grid->observed(c.x(), c.y()) && sm.grid->log_odds(c.x(), c.y()) < kFreeLogOdds && sm.fine->at(c.x(), c.y()) <= 0.0f)
+      ++against;
+  }
+  return static_cast<double>(against) / static_cast<double>(points.size());
+}
 
 std::optional<GraphSlam::Relocalization> GraphSlam::search_everywhere(const std::vector<Eigen::Vector2d>& points,
                                                                       const hal::Pose2& predicted) {

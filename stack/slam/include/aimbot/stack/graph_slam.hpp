@@ -179,6 +179,18 @@ class GraphSlam {
                                                hal::Stamp stamp);
   void finish_submap(int index);
   MatchResult match_local(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& predicted);
+  // The front end's placement of one scan.
+  struct Placement {
+    hal::Pose2 T_map_scan;  // the prediction until a match moves it
+    MatchResult local;
+    int matched = -1;       // submap the local edge goes to, -1: none
+    bool keyframe = false;
+    bool match_now = false;
+  };
+  // Matches (or, standing, checks) the scan against the newest active
+  // submap; false when that made the robot lost (the scan is dropped).
+  bool place_by_local_match(Placement& p, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& predicted,
+                            hal::Stamp stamp);
   void become_lost();
   // Fraction of `points` (base frame) at T_map_scan on cells the submap has
   // seen free, away from every surface.
