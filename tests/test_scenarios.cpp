@@ -90,6 +90,7 @@ TEST(Scenario, OutOfRangeAndMalformedValuesNameTheKey) {
            {"obstacles:\n  - {radius_m: 0.2}\n", "", "obstacles[0].waypoints"},
            {"stack: {scans: {depth_smoothing_px: 40}}\n", "", "stack.scans.depth_smoothing_px"},
            {"stack: {scans: {depth_smoothing_sigma_k: -1}}\n", "", "stack.scans.depth_smoothing_sigma_k"},
+           {"stack: {lost_turn_rate_deg_s: 500}\n", "", "stack.lost_turn_rate_deg_s"},
        }) {
     const std::string msg = input_error_of([&] { load_scenario(small_scenario(dir, c.extra, c.sensors_extra)); });
     EXPECT_NE(msg.find(c.needle), std::string::npos) << c.extra << " -> '" << msg << "'";
@@ -137,6 +138,8 @@ TEST(Scenario, MissionNeedsSlamAndItsKeysAreChecked) {
   EXPECT_NE(input_error_of([&] { load_scenario(dir + "/odo.yaml"); }).find("needs stack.localization.mode: slam"), std::string::npos);
   test::write_file(dir + "/key.yaml", head + "stack: {localization: {mode: slam}}\nmission: {exploration: {time_budget: 5}}\n");
   EXPECT_NE(input_error_of([&] { load_scenario(dir + "/key.yaml"); }).find("mission.exploration.time_budget"), std::string::npos);
+  test::write_file(dir + "/lost.yaml", head + "stack: {localization: {mode: slam}}\nmission: {lost_timeout_s: 0}\n");
+  EXPECT_NE(input_error_of([&] { load_scenario(dir + "/lost.yaml"); }).find("mission.lost_timeout_s"), std::string::npos);
   test::write_file(dir + "/two.yaml", head + "stack: {localization: {mode: slam}}\nmission: {}\ngoals: {count: 3}\n");
   EXPECT_NE(input_error_of([&] { load_scenario(dir + "/two.yaml"); }).find("give one of"), std::string::npos);
   test::write_file(dir + "/ok.yaml", head + "stack: {localization: {mode: slam}}\nmission: {exploration: {time_budget_s: 60}, scan: false}\n");

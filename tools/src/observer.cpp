@@ -10,7 +10,7 @@ namespace aimbot::tools {
 Observer::Observer(const sim::Simulator& sim, const stack::robot::RobotProgram& robot, bool score_localization)
     : sim_(sim), robot_(robot), score_localization_(score_localization),
       log_every_steps_(std::max<std::int64_t>(1, std::llround(0.1 / sim.dt_s()))), scans_seen_(sim.scans_taken()),
-      scans_saved_(robot.scans_saved()), frames_seen_(sim.frames_taken()), collisions_seen_(sim.collisions()),
+      frames_seen_(sim.frames_taken()), collisions_seen_(sim.collisions()),
       overhangs_seen_(sim.overhang_collisions()) {
   log();
 }
@@ -37,8 +37,6 @@ void Observer::log() {
 }
 
 void Observer::observe() {
-  scan_saved_now_ = robot_.scans_saved() != scans_saved_;
-  scans_saved_ = robot_.scans_saved();
   if (score_localization_ && sim_.scans_taken() != scans_seen_) {
     // The robot processed this scan in the tick just done.
     localization_.add(robot_.T_map_base(), robot_.converged(), sim_.true_pose(), sim_.true_distance_m());

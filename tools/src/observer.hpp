@@ -29,9 +29,6 @@ class Observer {
   const std::vector<hal::StampedPose>& camera_truth() const { return camera_truth_; }
   const eval::LocalizationScore& localization() const { return localization_; }
   bool scored_localization() const { return score_localization_; }
-  // True when the robot saved a scan in the last tick (the frame the
-  // simulator rendered last is that scan).
-  bool scan_saved_now() const { return scan_saved_now_; }
   // The true distance driven until the mission's exploration ended (or
   // until now, while it lasts).
   // Where and when each collision began (true pose), for collisions.csv.
@@ -63,8 +60,7 @@ class Observer {
   eval::LocalizationScore localization_;
   std::vector<hal::StampedPose> truth_, wheel_, estimate_, camera_truth_;
   std::int64_t log_every_steps_;
-  std::size_t scans_seen_ = 0, scans_saved_ = 0, frames_seen_ = 0;
-  bool scan_saved_now_ = false;
+  std::size_t scans_seen_ = 0, frames_seen_ = 0;
   double exploration_path_m_ = -1.0;
   std::vector<Contact> contacts_;
   Eigen::Isometry3d T_wheel_offset_ = Eigen::Isometry3d::Identity();

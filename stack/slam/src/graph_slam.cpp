@@ -17,10 +17,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Eigen::Vector2d apply(const hal::Pose2& T, const Eigen::Vector2d& p) {
-  const double c = std::cos(T.yaw_rad), s = std::sin(T.yaw_rad);
-  return {c * p.x() - s * p.y() + T.x_m, s * p.x() + c * p.y() + T.y_m};
-}
+using graph_slam_detail::apply;
 
 std::vector<Eigen::Vector2d> transformed(const hal::Pose2& T, const std::vector<Eigen::Vector2d>& pts) {
   std::vector<Eigen::Vector2d> out;

@@ -27,9 +27,8 @@ double GraphSlam::contradiction(int submap, const std::vector<Eigen::Vector2d>& 
   const hal::Pose2 T = between(node_pose(sm.anchor), T_map_scan);
   constexpr float kFreeLogOdds = -0.619f;  // p < 0.35, as to_occupancy_grid's free
   std::size_t against = 0;
-  const double cs = std::cos(T.yaw_rad), sn = std::sin(T.yaw_rad);
   for (const Eigen::Vector2d& p : points) {
-    const Eigen::Vector2i c = sm.grid->cell_of({cs * p.x() - sn * p.y() + T.x_m, sn * p.x() + cs * p.y() + T.y_m});
+    const Eigen::Vector2i c = sm.grid->cell_of(graph_slam_detail::apply(T, p));
     // Seen free, and no surface within the field's reach (a point just off
     // a wall is a small misalignment, not a contradiction).
     if (sm.grid->observed(c.x(), c.y()) && sm.grid->log_odds(c.x(), c.y()) < kFreeLogOdds && sm.fine->at(c.x(), c.y()) <= 0.0f)
@@ -71,24 +70,17 @@ std::optional<GraphSlam::Relocalization> GraphSlam::try_relocalize(const std::ve
   // robot went since the last (it turns while lost), spanning
   // relocalize_view_change_* in all; any view that fits nowhere or
   // elsewhere starts again.
-  if (!found) {
-    relocalize_candidate_.reset();
-    return std::nullopt;
-  }
-  if (!relocalize_candidate_) {
-    relocalize_candidate_ = found;
+  const auto start_over = [&] {
+    relocalize_candidate_ = found;  // none, or this view as the first
     relocalize_first_predicted_ = predicted;
     relocalize_agreements_ = 0;
     return std::nullopt;
-  }
+  };
+  if (!found || !relocalize_candidate_) return start_over();
   const hal::Pose2 expected = compose(relocalize_candidate_->T_map_scan, between(relocalize_candidate_->predicted, predicted));
   const hal::Pose2 d = between(expected, found->T_map_scan);
-  if (std::hypot(d.x_m, d.y_m) > options_.relocalize_agreement_m || std::abs(d.yaw_rad) > options_.relocalize_agreement_rad) {
-    relocalize_candidate_ = found;
-    relocalize_first_predicted_ = predicted;
-    relocalize_agreements_ = 0;
-    return std::nullopt;
-  }
+  if (std::hypot(d.x_m, d.y_m) > options_.relocalize_agreement_m || std::abs(d.yaw_rad) > options_.relocalize_agreement_rad)
+    return start_over();
   relocalize_candidate_ = found;
   ++relocalize_agreements_;
   const hal::Pose2 span = between(relocalize_first_predicted_, predicted);

@@ -1,6 +1,8 @@
-// GraphSlam's submap record, shared by its source files (not an interface).
+// GraphSlam's submap record and a helper, shared by its source files (not an
+// interface).
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -11,6 +13,14 @@
 #include "aimbot/stack/submap_field.hpp"
 
 namespace aimbot::stack {
+
+namespace graph_slam_detail {
+// p (metres, in T's child frame) in T's parent frame.
+inline Eigen::Vector2d apply(const hal::Pose2& T, const Eigen::Vector2d& p) {
+  const double c = std::cos(T.yaw_rad), s = std::sin(T.yaw_rad);
+  return {c * p.x() - s * p.y() + T.x_m, s * p.x() + c * p.y() + T.y_m};
+}
+}  // namespace graph_slam_detail
 
 struct GraphSlam::Submap {
   int anchor = 0;  // node whose frame the grid lives in
