@@ -144,3 +144,18 @@ TEST(Tum, NonRegularFilesAreRefusedQuickly) {
   aimbot::test::expect_non_regular_refused(scratch("nonregular").string(), "traj.txt",
                                            [](const std::string& p) { aimbot::io::read_tum(p); });
 }
+
+TEST(Tum, NonFinitePosesAreNeverWritten) {
+  for (const double bad : {std::nan(""), static_cast<double>(INFINITY)}) {
+    std::vector<StampedPose> poses(3);
+    poses[1].T.translation().y() = bad;
+    const fs::path path = scratch("traj.txt");
+    fs::remove(path);
+    EXPECT_THROW(aimbot::io::write_tum(path.string(), poses), aimbot::LogicError);
+    EXPECT_FALSE(fs::exists(path));
+    poses[1].T.translation().y() = 0.0;
+    poses[2].stamp = bad;
+    EXPECT_THROW(aimbot::io::write_tum(path.string(), poses), aimbot::LogicError);
+    EXPECT_FALSE(fs::exists(path));
+  }
+}

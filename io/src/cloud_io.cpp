@@ -96,7 +96,22 @@ CloudFile read_cloud(const std::string& path) {
   return ext == ".ply" ? detail::read_ply(path, bytes) : detail::read_pcd(path, bytes);
 }
 
+namespace {
+
+// Writers refuse what no reader accepts back: a non-finite viewpoint, point
+// or normal means the caller computed nothing there (LogicError, nothing
+// written), not a result to save.
+void check_writable(const std::string& path, const hal::PointCloud& cloud) {
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (!cloud.points[i].allFinite() || (cloud.has_normals() && !cloud.normals[i].allFinite()))
+      throw LogicError(path + ": point " + std::to_string(i) + " is not finite; nothing written");
+}
+
+}  // namespace
+
 void write_pcd(const std::string& path, const hal::PointCloud& cloud, const Eigen::Isometry3d& viewpoint) {
+  if (!viewpoint.matrix().allFinite()) throw LogicError(path + ": the viewpoint is not finite; nothing written");
+  check_writable(path, cloud);
   const bool n = cloud.has_normals();
   const Eigen::Quaterniond q(viewpoint.linear());
   const Eigen::Vector3d t = viewpoint.translation();
@@ -118,6 +133,7 @@ void write_pcd(const std::string& path, const hal::PointCloud& cloud, const Eige
 }
 
 void write_ply(const std::string& path, const hal::PointCloud& cloud) {
+  check_writable(path, cloud);
   std::string bytes = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(cloud.size()) +
                       "\nproperty float x\nproperty float y\nproperty float z\n";
   if (cloud.has_normals()) bytes += "property float nx\nproperty float ny\nproperty float nz\n";

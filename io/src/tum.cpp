@@ -40,9 +40,14 @@ void write_tum(const std::string& path, const std::vector<hal::StampedPose>& pos
   std::string text = "# timestamp tx ty tz qx qy qz qw\n";
   text.reserve(text.size() + poses.size() * 96);
   char buf[256];
-  for (const hal::StampedPose& p : poses) {
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const hal::StampedPose& p = poses[i];
     const Eigen::Quaterniond q(p.T.rotation());
     const Eigen::Vector3d t = p.T.translation();
+    // A pose that cannot be computed is the caller's failure, never a line
+    // of "nan" in a file that reads as a result.
+    if (!std::isfinite(p.stamp) || !t.allFinite() || !q.coeffs().allFinite())
+      throw LogicError(path + ": pose " + std::to_string(i + 1) + " is not finite; nothing written");
     std::snprintf(buf, sizeof buf, "%.6f %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", p.stamp, t.x(), t.y(), t.z(), q.x(),
                   q.y(), q.z(), q.w());
     text += buf;

@@ -54,6 +54,8 @@ CloudFile read_cloud(const std::string& path);
 void write_pcd(const std::string& path, const hal::PointCloud& cloud,
                const Eigen::Isometry3d& viewpoint = Eigen::Isometry3d::Identity());
 // Binary little-endian PLY: x y z (+ nx ny nz) (+ red green blue).
+// Both writers throw LogicError, writing nothing, on a non-finite point,
+// normal or viewpoint: a value that could not be computed is no result.
 void write_ply(const std::string& path, const hal::PointCloud& cloud);
 
 }  // namespace aimbot::io

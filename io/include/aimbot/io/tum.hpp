@@ -25,7 +25,8 @@ std::vector<hal::StampedPose> read_tum(const std::string& path);
 
 // Writes poses in the same format: stamp %.6f, the other fields %.9g
 // (sub-micrometre for positions below 100 m). Written to a temporary file and
-// renamed. Throws InputError if the file cannot be written.
+// renamed. Throws InputError if the file cannot be written, LogicError
+// (nothing written) if a pose or stamp is not finite.
 void write_tum(const std::string& path, const std::vector<hal::StampedPose>& poses);
 
 // Planar pose -> 3D pose at z = 0 with rotation yaw about +z.
