@@ -176,6 +176,37 @@ TEST(ScanAngles, PerpendicularToTheWallsOfABoxRoom) {
   EXPECT_NEAR(std::abs(off.front()), M_PI, 3.0 * M_PI / 180);
 }
 
+TEST(CoverageGrid, AWallSeenTooObliquelyIsNotCountedButStillOccludes) {
+  // A 10 x 3 m corridor-like room; from near its west end the far part of
+  // the south wall is seen at grazing incidence.
+  const OccupancyGrid g = rooms_map(11, 4, 0.05, {{0.5, 0.5, 10.5, 3.5}});
+  const pl::CoverageGrid cg = pl::make_coverage_grid(pl::prepare_map(g, {}), 0.1, 0.35, std::nullopt);
+  const Eigen::Vector2d eye(1.5, 2.0);
+  const double step = 0.25 * M_PI / 180.0;
+  auto farthest_south = [&](double max_incidence_rad) {
+    double far_x = 0.0;
+    for (const pl::SeenWall& w : pl::visible_walls(cg, eye, 0.0, 20.0, step, max_incidence_rad)) {
+      const Eigen::Vector2d c = cg.center(static_cast<std::size_t>(cg.walls[static_cast<std::size_t>(w.wall)]));
+      if (c.y() < 0.6 && c.x() > 1.0 && c.x() < 10.0) far_x = std::max(far_x, c.x());
+    }
+    return far_x;
+  };
+  // The south wall's cells (centres at y 0.45) are 1.55 m from the eye: 60
+  // degrees of incidence reach 1.55 * tan(60) = 2.68 m east of it, 70
+  // degrees 4.26 m.
+  EXPECT_GT(farthest_south(M_PI), 8.0);
+  EXPECT_NEAR(farthest_south(60.0 * M_PI / 180.0), 1.5 + 2.68, 0.2);
+  EXPECT_NEAR(farthest_south(70.0 * M_PI / 180.0), 1.5 + 4.26, 0.2);
+  // The east wall, seen head-on, is kept at any limit; nothing behind it is.
+  bool east = false;
+  for (const pl::SeenWall& w : pl::visible_walls(cg, eye, 0.0, 20.0, step, 30.0 * M_PI / 180.0)) {
+    const Eigen::Vector2d c = cg.center(static_cast<std::size_t>(cg.walls[static_cast<std::size_t>(w.wall)]));
+    EXPECT_LT(c.x(), 10.6);
+    east = east || (c.x() > 10.3 && std::abs(c.y() - 2.0) < 0.3);
+  }
+  EXPECT_TRUE(east);
+}
+
 TEST(ScanAngles, BaseAndPanSplit) {
   pl::CameraModel cam;
   const std::vector<double> h = {0.0, 1.2, -1.3, 3.0};

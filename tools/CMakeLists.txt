@@ -43,6 +43,7 @@ add_library(aimbot_tools
   src/mission_resume.cpp
   src/exploration_yardstick.cpp
   src/model_views.cpp
+  src/wall_coverage_map.cpp
   src/plan_command.cpp
   src/plan_scenario.cpp
   src/ros2_link.cpp

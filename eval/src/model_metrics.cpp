@@ -24,14 +24,17 @@ double median(std::vector<double> v) {
 
 ModelMetrics evaluate_model(const std::vector<Eigen::Vector3f>& model, const std::vector<Eigen::Vector3f>& truth,
                             const std::vector<Eigen::Vector3f>& normals, const std::vector<std::uint8_t>* mask, double cap_m,
-                            std::vector<float>* point_errors_m) {
+                            std::vector<float>* point_errors_m, std::vector<std::uint8_t>* truth_covered) {
   if (point_errors_m) point_errors_m->clear();
   ModelMetrics m;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<Eigen::Vector3f> counted;
   std::vector<Eigen::Vector3f> counted_normals;
+  std::vector<std::size_t> counted_index;
+  if (truth_covered) truth_covered->assign(truth.size(), 0);
   for (std::size_t i = 0; i < truth.size(); ++i) {
     if (mask && !(*mask)[i]) continue;
+    counted_index.push_back(i);
     counted.push_back(truth[i]);
     counted_normals.push_back(normals[i]);
   }
@@ -68,11 +71,12 @@ ModelMetrics evaluate_model(const std::vector<Eigen::Vector3f>& model, const std
   // Completeness / recall: counted truth -> model.
   const detail::PointIndex model_index(model);
   std::size_t covered[3] = {0, 0, 0};
-  for (const auto& q : counted) {
+  for (std::size_t c = 0; c < counted.size(); ++c) {
     float d2 = 0;
-    if (model_index.nearest(q, 0.05f, &d2) < 0) continue;
+    if (model_index.nearest(counted[c], 0.05f, &d2) < 0) continue;
     const double dist = std::sqrt(static_cast<double>(d2));
     for (int k = 0; k < 3; ++k) covered[k] += dist <= kThresholds[k];
+    if (truth_covered && dist <= kThresholds[1]) (*truth_covered)[counted_index[c]] = 1;
   }
   for (int k = 0; k < 3; ++k) {
     m.precision[k] = static_cast<double>(within[k]) / static_cast<double>(model.size());

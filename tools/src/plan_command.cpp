@@ -54,21 +54,37 @@ std::string plan_json(const pl::ScanPlan& p, const std::string& map_path) {
 
 std::string render_plan_png(const hal::OccupancyGrid& grid, const pl::ScanPlan& plan, const std::optional<Eigen::Vector2d>& start_m) {
   if (grid.width <= 0 || grid.height <= 0) return {};
-  // Scale small or fine maps to a readable size (about 1200 px on the long side).
-  const double scale = std::clamp(1200.0 / std::max(grid.width, grid.height), 0.25, 8.0);
-  cv::Mat base(grid.height, grid.width, CV_8UC3);
+  // Only the known part of the map and 0.5 m around it (a SLAM map's
+  // margin of unknown cells would leave the plan a speck).
+  int c0 = grid.width, c1 = -1, r0 = grid.height, r1 = -1;
   for (int r = 0; r < grid.height; ++r)
-    for (int c = 0; c < grid.width; ++c) {
+    for (int c = 0; c < grid.width; ++c)
+      if (grid.at(c, r) >= 0) c0 = std::min(c0, c), c1 = std::max(c1, c), r0 = std::min(r0, r), r1 = std::max(r1, r);
+  if (c1 < 0) c0 = 0, c1 = grid.width - 1, r0 = 0, r1 = grid.height - 1;
+  const int margin = static_cast<int>(std::lround(0.5 / grid.resolution_m));
+  c0 = std::max(0, c0 - margin), r0 = std::max(0, r0 - margin);
+  c1 = std::min(grid.width - 1, c1 + margin), r1 = std::min(grid.height - 1, r1 + margin);
+  const int w = c1 - c0 + 1, h = r1 - r0 + 1;
+  // Scale small or fine maps to a readable size (about 1200 px on the long side).
+  const double scale = std::clamp(1200.0 / std::max(w, h), 0.25, 8.0);
+  cv::Mat base(h, w, CV_8UC3);
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c) {
       const int v = grid.at(c, r);
       const std::uint8_t g = v < 0 ? 200 : v >= 50 ? 30 : 255;
-      base.at<cv::Vec3b>(grid.height - 1 - r, c) = {g, g, g};
+      base.at<cv::Vec3b>(r1 - r, c - c0) = {g, g, g};
     }
   cv::Mat img;
   cv::resize(base, img, cv::Size(), scale, scale, scale >= 1 ? cv::INTER_NEAREST : cv::INTER_AREA);
   auto px = [&](const Eigen::Vector2d& p) {
-    const double c = (p.x() - grid.origin.x_m) / grid.resolution_m, r = (p.y() - grid.origin.y_m) / grid.resolution_m;
-    return cv::Point(static_cast<int>(std::lround(c * scale)), static_cast<int>(std::lround((grid.height - r) * scale)));
+    const double c = (p.x() - grid.origin.x_m) / grid.resolution_m - c0, r = (p.y() - grid.origin.y_m) / grid.resolution_m - r0;
+    return cv::Point(static_cast<int>(std::lround(c * scale)), static_cast<int>(std::lround((h - r) * scale)));
   };
+  // Walls the shots will miss: left uncovered orange, seen from nowhere
+  // the robot can stand magenta.
+  const int dot = std::max(2, static_cast<int>(0.04 / grid.resolution_m * scale));
+  for (const auto& p : plan.uncovered_walls_m) cv::circle(img, px(p), dot, {0, 140, 255}, cv::FILLED);
+  for (const auto& p : plan.uncoverable_walls_m) cv::circle(img, px(p), dot, {200, 0, 200}, cv::FILLED);
   const int thick = std::max(1, static_cast<int>(scale * grid.resolution_m / 0.05));
   for (const auto& path : plan.tour_paths)
     for (std::size_t i = 1; i < path.size(); ++i) cv::line(img, px(path[i - 1]), px(path[i]), {220, 90, 30}, thick, cv::LINE_AA);

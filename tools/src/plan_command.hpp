@@ -22,7 +22,9 @@ namespace aimbot::tools {
 std::string plan_json(const stack::planning::ScanPlan& plan, const std::string& map_path);
 
 // The map with tour paths (blue), goals (red, numbered in tour order) and
-// shot headings (green), as PNG bytes.
+// shot headings (green: K-nearest walls, yellow: complementary), the wall
+// cells the shots will miss (orange: left uncovered, magenta: seen from no
+// place the robot can stand), cropped to the known map, as PNG bytes.
 std::string render_plan_png(const hal::OccupancyGrid& grid, const stack::planning::ScanPlan& plan,
                             const std::optional<Eigen::Vector2d>& start_m);
 

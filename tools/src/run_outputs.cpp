@@ -1,5 +1,6 @@
 #include "run_outputs.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "aimbot/io/tum.hpp"
 #include "mission_timeline.hpp"
 #include "mission_outputs.hpp"
+#include "plan_command.hpp"
 #include "plan_scenario.hpp"
 
 namespace aimbot::tools {
@@ -165,6 +167,20 @@ eval::MetricsReport score_sim(const Scenario& sc, RunRecord& rec, const sim::Sim
     r.set("tour_shots", t ? t->stats().shots_taken : 0);
     r.set("tour_shots_failed", t ? t->stats().shots_failed : 0);
     r.set("tour_shots_retried", t ? t->stats().shots_retried : 0);
+  }
+  if (tour_plan && tour_plan->status == stack::planning::PlanStatus::kOk) {
+    // What the planner expected of its shots (2D wall cells of the robot's
+    // map), beside what the judge finds they saw (recon_scannable_seen).
+    r.set("plan_predicted_coverage_2d", tour_plan->predicted_coverage_2d);
+    r.set("plan_coverable_walls_fraction",
+          tour_plan->total_walls > 0 ? static_cast<double>(tour_plan->coverable_walls) / tour_plan->total_walls : std::nan(""));
+    if (robot_map) {
+      // Drawn on the robot's final map (the plan was made on the map at the
+      // end of exploration; the tour's scans add little to it).
+      io::write_file_atomic(rec.out_dir + "/plan.json", plan_json(*tour_plan, "slam_map.yaml"));
+      io::write_file_atomic(rec.out_dir + "/plan.png", render_plan_png(*robot_map, *tour_plan, std::nullopt));
+      rec.images.push_back("plan.png");
+    }
   }
   if (scoring)
     scoring->finish(T_world_map, truth_grid, robot_map ? &*robot_map : nullptr, robot.T_footprint_laser().translation().z(), r, &rec.images);

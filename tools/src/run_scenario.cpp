@@ -49,7 +49,7 @@ void clear_previous_outputs(const std::string& dir, bool resuming) {
   io::make_output_dir(dir);
   for (const char* name : {"metrics.json", "report.html", "trajectories.png", "slam_map.png", "slam_map.yaml", "slam_map.pgm",
                            "slam_trajectory.tum", "groundtruth.tum", "odometry.tum", "robot_estimate.tum", "camera_groundtruth.tum", "plan.json",
-                           "plan.png", "navigation.png", "events.txt", "goals.csv", "exploration.txt", "collisions.csv", "mission_map.png", "coverage_over_time.png", "pose_error_over_time.png", "residual_per_scan.png", "coverage_per_room.png", "model_view_1.png", "model_view_2.png",
+                           "plan.png", "navigation.png", "events.txt", "goals.csv", "exploration.txt", "collisions.csv", "mission_map.png", "coverage_over_time.png", "pose_error_over_time.png", "residual_per_scan.png", "coverage_per_room.png", "wall_coverage.png", "model_view_1.png", "model_view_2.png",
                            "model_view_3.png", "error_view_1.png", "error_view_2.png", "error_view_3.png", "truth_view_1.png",
                            "truth_view_2.png", "truth_view_3.png", "scans", "reconstruction", "frames", "checkpoint",
                            "scans_after_checkpoint", "robot.bag"}) {

@@ -13,6 +13,7 @@
 #include "aimbot/io/scan_folder.hpp"
 #include "aimbot/io/tum.hpp"
 #include "model_views.hpp"
+#include "wall_coverage_map.hpp"
 #include "plan_scenario.hpp"
 #include "aimbot/stack/rgbd_cloud.hpp"
 #include "reconstruct_command.hpp"
@@ -220,7 +221,8 @@ void ScanScoring::score_walls(const std::vector<Eigen::Vector3f>& model_world, e
     report.set("recon_wall_completeness", std::nan(""));  // nothing to judge: no pass
     return;
   }
-  const eval::ModelMetrics m = eval::evaluate_model(model_world, visibility_.points(), visibility_.normals(), &mask, 0.5);
+  std::vector<std::uint8_t> covered;
+  const eval::ModelMetrics m = eval::evaluate_model(model_world, visibility_.points(), visibility_.normals(), &mask, 0.5, nullptr, &covered);
   report.set("recon_wall_completeness", m.completeness_2cm);
   // Of that surface, what the shots saw: a low figure is the scan plan's
   // miss, a gap between it and the completeness the fusion's.
@@ -228,6 +230,10 @@ void ScanScoring::score_walls(const std::vector<Eigen::Vector3f>& model_world, e
   for (std::size_t i = 0; i < mask.size(); ++i) seen += mask[i] && visibility_.seen()[i];
   report.set("recon_scannable_seen", static_cast<double>(seen) / static_cast<double>(scannable));
   score_rooms(model_world, mask, report, images);
+  if (!images) return;
+  write_wall_coverage_png({&scannable_->truth_grid, &visibility_.points(), mask, visibility_.seen(), std::move(covered)},
+                          out_dir_ + "/wall_coverage.png");
+  images->push_back("wall_coverage.png");
 }
 
 // The scannable wall surface by room: each sample belongs to the room of

@@ -39,7 +39,7 @@ CoverageGoals generate_coverage_goals(const CoverageGrid& g, const PreparedMap& 
   std::vector<char>& coverable = out.coverable;
   coverable.assign(g.walls.size(), 0);
   for (std::size_t k = 0; k < cand.size(); ++k) {
-    for (const SeenWall& w : visible_walls(g, cand[k], window.min_m, window.max_m, step)) {
+    for (const SeenWall& w : visible_walls(g, cand[k], window.min_m, window.max_m, step, cfg.max_incidence_deg * M_PI / 180.0)) {
       sees[k].push_back(w.wall);
       coverable[static_cast<std::size_t>(w.wall)] = 1;
     }

@@ -141,7 +141,9 @@ CoverageGrid make_coverage_grid(const PreparedMap& map, double resolution_m, dou
 }
 
 std::vector<SeenWall> visible_walls(const CoverageGrid& g, const Eigen::Vector2d& eye, double min_range_m,
-                                    double max_range_m, double angle_step_rad) {
+                                    double max_range_m, double angle_step_rad, double max_incidence_rad) {
+  const bool any_incidence = max_incidence_rad >= M_PI;
+  const double min_cos = std::cos(std::min(max_incidence_rad, M_PI));
   std::vector<SeenWall> seen;
   if (g.width <= 0) return seen;
   const Eigen::Vector2d p = (eye - g.origin_m) / g.resolution_m;  // in cells
@@ -163,8 +165,11 @@ std::vector<SeenWall> visible_walls(const CoverageGrid& g, const Eigen::Vector2d
       const std::size_t i = g.index(c, r);
       if (g.obstacle[i]) {
         if (g.wall_id[i] >= 0) {
-          const double dist = (g.center(i) - eye).norm();
-          if (dist >= min_range_m && dist <= max_range_m)
+          const Eigen::Vector2d to_eye = eye - g.center(i);
+          const double dist = to_eye.norm();
+          const bool facing = any_incidence || dist <= 0.0 ||
+                              g.wall_normal[static_cast<std::size_t>(g.wall_id[i])].dot(to_eye) >= min_cos * dist;
+          if (dist >= min_range_m && dist <= max_range_m && facing)
             seen.push_back({g.wall_id[i], static_cast<float>(dist), static_cast<float>(a)});
         }
         break;

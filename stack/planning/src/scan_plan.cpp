@@ -21,9 +21,9 @@ ScanPlan fail(ScanPlan p, PlanStatus s, std::string msg) {
 
 // Walls each goal sees inside the range window, with their bearings.
 std::vector<std::vector<SeenWall>> seen_by_goals(const CoverageGrid& g, const std::vector<Eigen::Vector2d>& goals,
-                                                 const RangeWindow& w, double step_rad) {
+                                                 const RangeWindow& w, double step_rad, double max_incidence_rad) {
   std::vector<std::vector<SeenWall>> out;
-  for (const auto& p : goals) out.push_back(visible_walls(g, p, w.min_m, w.max_m, step_rad));
+  for (const auto& p : goals) out.push_back(visible_walls(g, p, w.min_m, w.max_m, step_rad, max_incidence_rad));
   return out;
 }
 
@@ -122,7 +122,7 @@ ScanPlan plan_scan(const hal::OccupancyGrid& grid, const ScanPlanConfig& cfg) {
   for (int i : ours)
     if (!cfg.start_m || i != 0) ordered.push_back(nodes[static_cast<std::size_t>(i)]);
   const double step = cfg.angles.ray_step_deg * M_PI / 180.0;
-  const auto seen = seen_by_goals(g, ordered, plan.range_window, step);
+  const auto seen = seen_by_goals(g, ordered, plan.range_window, step, cfg.coverage.max_incidence_deg * M_PI / 180.0);
   std::vector<std::vector<double>> headings(ordered.size());
   std::vector<std::size_t> knw_count(ordered.size());
   std::vector<char> covered(g.walls.size(), 0);
@@ -200,6 +200,11 @@ ScanPlan plan_scan(const hal::OccupancyGrid& grid, const ScanPlanConfig& cfg) {
       for (const SeenWall& w : seen[k])
         if (cover.coverable[static_cast<std::size_t>(w.wall)] && in_fov(w.bearing_rad, h, 0.5 * cam.hfov_rad)) covered[static_cast<std::size_t>(w.wall)] = 1;
   plan.covered_walls = static_cast<int>(std::count(covered.begin(), covered.end(), 1));
+  for (std::size_t w = 0; w < g.walls.size(); ++w) {
+    const Eigen::Vector2d p = g.center(static_cast<std::size_t>(g.walls[w]));
+    if (!cover.coverable[w]) plan.uncoverable_walls_m.push_back(p);
+    else if (!covered[w]) plan.uncovered_walls_m.push_back(p);
+  }
   plan.predicted_coverage_2d = plan.coverable_walls > 0 ? static_cast<double>(plan.covered_walls) / plan.coverable_walls : 0.0;
   plan.angles_s = since(t0);
   return plan;

@@ -59,6 +59,7 @@ void read_plan_config(const CheckedYaml& y, ScanPlanConfig& c) {
     c.band.min_goal_spacing_m = g.number("min_goal_spacing_m", c.band.min_goal_spacing_m, 0.0, 100.0);
     c.coverage.candidate_spacing_m = g.number("candidate_spacing_m", c.coverage.candidate_spacing_m, 0.05, 10.0);
     c.coverage.target_coverage = g.number("target_coverage", c.coverage.target_coverage, 0.0, 1.0);
+    c.coverage.max_incidence_deg = g.number("max_incidence_deg", c.coverage.max_incidence_deg, 1.0, 180.0);
   }
   if (y.has("angles")) {
     const CheckedYaml a = y.child("angles");

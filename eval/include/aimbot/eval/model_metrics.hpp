@@ -10,7 +10,9 @@
 // Both sets in the same (truth world) frame; `truth_mask` (optional, same
 // size as the truth, non-zero = counted) restricts the truth to the surfaces
 // the cameras saw. Empty inputs give NaN values with zero counts.
-// `point_errors_m` (optional) receives each model point's accuracy distance.
+// `point_errors_m` (optional) receives each model point's accuracy distance;
+// `truth_covered` (optional) one flag per truth sample: 1 when counted and a
+// model point lies within 2 cm of it.
 #pragma once
 
 #include <cstdint>
@@ -31,7 +33,8 @@ struct ModelMetrics {
 
 ModelMetrics evaluate_model(const std::vector<Eigen::Vector3f>& model_points, const std::vector<Eigen::Vector3f>& truth_points,
                             const std::vector<Eigen::Vector3f>& truth_normals, const std::vector<std::uint8_t>* truth_mask = nullptr,
-                            double cap_m = 0.5, std::vector<float>* point_errors_m = nullptr);
+                            double cap_m = 0.5, std::vector<float>* point_errors_m = nullptr,
+                            std::vector<std::uint8_t>* truth_covered = nullptr);
 
 // The check the original robot proposed: model points within +-slab_m of
 // the LiDAR's height, each one's distance to the nearest occupied cell of the

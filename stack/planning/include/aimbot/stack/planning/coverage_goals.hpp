@@ -21,6 +21,11 @@ struct CoverageGoalConfig {
   double ray_step_deg = 0.5;
   // Candidates at least this far from walls are preferred on ties (clearance).
   double preferred_clearance_m = 0.5;
+  // A wall cell counts as seen only within this angle of its normal, for
+  // the goals and for the shots' headings (the sides of posts and cabinets
+  // then need views of their own). 180: any hit counts (the default; the
+  // README says what 70 did to the missions).
+  double max_incidence_deg = 180.0;
 };
 
 struct CoverageGoals {

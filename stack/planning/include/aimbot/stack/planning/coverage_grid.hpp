@@ -8,6 +8,7 @@
 // 8-connected to the seed. Distances are metres, angles radians, map frame.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -54,8 +55,11 @@ struct SeenWall {
 
 // Wall cells hit by rays every angle_step_rad from `eye` whose distance lies
 // in [min_range_m, max_range_m] (nearer walls occlude but are not reported
-// when below min_range_m). Each wall at most once, nearest hit kept.
+// when below min_range_m) and whose normal is within max_incidence_rad of
+// the direction to the eye (a wall seen more obliquely occludes but is not
+// reported: a depth camera samples it too sparsely). Each wall at most once,
+// nearest hit kept.
 std::vector<SeenWall> visible_walls(const CoverageGrid& grid, const Eigen::Vector2d& eye, double min_range_m,
-                                    double max_range_m, double angle_step_rad);
+                                    double max_range_m, double angle_step_rad, double max_incidence_rad = M_PI);
 
 }  // namespace aimbot::stack::planning

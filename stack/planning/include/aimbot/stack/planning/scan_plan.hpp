@@ -63,6 +63,9 @@ struct ScanPlan {
   int unreachable_islands = 0;            // free components with walls the robot cannot reach
   int total_walls = 0, coverable_walls = 0, covered_walls = 0;  // 2D wall cells
   double predicted_coverage_2d = 0.0;     // covered / coverable
+  // Centres of the wall cells the shots will miss: coverable but left
+  // uncovered, and seen from no candidate place at all.
+  std::vector<Eigen::Vector2d> uncovered_walls_m, uncoverable_walls_m;
   RangeWindow range_window;
   std::vector<std::vector<Eigen::Vector2d>> tour_paths;  // grid paths between consecutive goals
   double goal_generation_s = 0.0, distances_s = 0.0, tour_s = 0.0, angles_s = 0.0;
