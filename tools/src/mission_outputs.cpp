@@ -29,8 +29,13 @@ std::string note_lines(const char* title, const std::vector<stack::exploration::
 
 void score_mission(const stack::robot::Mission& mission, const stack::robot::ScanTour* tour, const Observer& obs, const MissionTimeline& timeline, const sim::Simulator& sim,
                    const hal::RobotDescription& robot, const hal::OccupancyGrid& slam_map, const Eigen::Isometry3d& T_world_map,
-                   const hal::OccupancyGrid& truth_grid, const Scenario& sc, const std::string& out_dir, eval::MetricsReport& r,
+                   const hal::OccupancyGrid& truth_grid_at_start, const Scenario& sc, const std::string& out_dir, eval::MetricsReport& r,
                    std::vector<std::string>& images) {
+  // Judged against the building as it ends: a door shut for good is a wall
+  // (the room behind it is neither to be mapped nor to be explored, and the
+  // yardstick explorer meets the same door).
+  hal::OccupancyGrid truth_grid = truth_grid_at_start;
+  paint_doors_shut_for_good(sim, truth_grid);
   const hal::Pose2& start = sc.start;
   const double lidar_range_m = sc.sim.lidar.range_max_m;
   using stack::exploration::ExplorationStatus;
@@ -40,7 +45,8 @@ void score_mission(const stack::robot::Mission& mission, const stack::robot::Sca
   r.set("explored_fraction", eval::explored_fraction(area, slam_map, T_world_map));
   // The map judged on what a LiDAR could see from anywhere the robot can
   // go (a solid cabinet's inside is no mapping error; a room never entered is).
-  const hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
+  hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
+  paint_doors_shut_for_good(sim, body);
   const eval::TruthPaths paths(body, robot.body_radius_m);
   const hal::OccupancyGrid centres = paths.reachable_area(Eigen::Vector2d(start.x_m, start.y_m), 0.0);
   std::vector<hal::StampedPose> vantage;

@@ -9,18 +9,22 @@
 
 namespace aimbot::tools {
 
-hal::OccupancyGrid reachable_free_area(const sim::Simulator& sim, const hal::RobotDescription& robot, const hal::Pose2& start) {
-  hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
+void paint_doors_shut_for_good(const sim::Simulator& sim, hal::OccupancyGrid& grid) {
   for (const sim::Fault& f : sim.faults().faults) {
     if (f.kind != sim::FaultKind::kDoorClosed || std::isfinite(f.end_s())) continue;
     // The door's post (faults.hpp: as wide as the doorway), into the grid.
     const double r = 0.5 * f.width_m;
-    for (int row = 0; row < body.height; ++row)
-      for (int col = 0; col < body.width; ++col) {
-        const Eigen::Vector2d c(body.origin.x_m + (col + 0.5) * body.resolution_m, body.origin.y_m + (row + 0.5) * body.resolution_m);
-        if ((c - f.at_m).norm() <= r) body.at(col, row) = 100;
+    for (int row = 0; row < grid.height; ++row)
+      for (int col = 0; col < grid.width; ++col) {
+        const Eigen::Vector2d c(grid.origin.x_m + (col + 0.5) * grid.resolution_m, grid.origin.y_m + (row + 0.5) * grid.resolution_m);
+        if ((c - f.at_m).norm() <= r) grid.at(col, row) = 100;
       }
   }
+}
+
+hal::OccupancyGrid reachable_free_area(const sim::Simulator& sim, const hal::RobotDescription& robot, const hal::Pose2& start) {
+  hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
+  paint_doors_shut_for_good(sim, body);
   const eval::TruthPaths paths(body, robot.body_radius_m);
   return paths.reachable_area(Eigen::Vector2d(start.x_m, start.y_m), robot.body_radius_m);
 }

@@ -25,6 +25,10 @@ namespace aimbot::tools {
 // one shut for a while does not (the robot can come back).
 hal::OccupancyGrid reachable_free_area(const sim::Simulator& sim, const hal::RobotDescription& robot, const hal::Pose2& start);
 
+// The building as the mission ends: every door shut for good painted into
+// `grid` (world frame) as the post that shuts it, occupied (100).
+void paint_doors_shut_for_good(const sim::Simulator& sim, hal::OccupancyGrid& grid);
+
 class MissionTimeline {
  public:
   // T_world_map: the robot's map frame in the world (its start pose).
