@@ -28,12 +28,12 @@ criteria:
   - {metric: map_iou, op: ">=", threshold: 0.95}
   - {metric: ate_rmse_m, op: "<=", threshold: 0.03}
   - {metric: collisions, op: "==", threshold: 0}
-  # Below the issue's goals here, so floors at the measured level (README):
-  # model RMS 12.0 mm (goal 10), completeness of all scannable wall surface
-  # 0.848 (goal 0.95; 0.862 before the explorer stopped chasing the insides
-  # of walls, which drove it round more of the building: 53.7 m, now 29.9 m).
-  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.0125}
-  - {metric: recon_completeness, op: ">=", threshold: 0.84}
+  # Model RMS at the goal since the scans take the poses of SLAM's optimized
+  # trajectory (8.4 mm; 11.6 mm with the live poses). Completeness of all
+  # scannable wall surface below the goal (0.95), so a floor at the measured
+  # level: 0.918 (0.844 with the live poses).
+  - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.01}
+  - {metric: recon_completeness, op: ">=", threshold: 0.91}
   # The path against the same explorer with perfect mapping and motion
   # (0.83x; 1.41x before).
   - {metric: exploration_path_ratio, op: "<=", threshold: 1.3}

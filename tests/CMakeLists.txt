@@ -156,7 +156,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/costmap_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/global_planner_tests.cmake)
 
 # Navigation (issue 11): controller, recoveries and navigator on drawn costmaps.
-aimbot_test(test_navigation test_navigation.cpp)
+aimbot_test(test_navigation test_navigation.cpp test_teleop.cpp)
 target_link_libraries(test_navigation PRIVATE aimbot_stack_navigation)
 
 # The real robot's drivers without hardware (issue 13).

@@ -14,6 +14,7 @@
 #include "aimbot/io/cloud_io.hpp"
 #include "aimbot/io/scan_folder.hpp"
 #include "aimbot/io/stanford_conf.hpp"
+#include "aimbot/io/tum.hpp"
 #include "non_regular_files.hpp"
 #include "test_util.hpp"
 
@@ -267,3 +268,50 @@ TEST(CloudIo, NonRegularFilesAreRefusedQuickly) {
 }
 
 }  // namespace
+
+TEST(CloudIo, NonFiniteValuesAreNeverWritten) {
+  const std::string dir = aimbot::test::temp_dir("nonfinite");
+  PointCloud c = sample_cloud(true, true);
+  c.points[7].y() = std::nanf("");
+  EXPECT_THROW(aimbot::io::write_ply(dir + "/a.ply", c), aimbot::LogicError);
+  EXPECT_THROW(aimbot::io::write_pcd(dir + "/a.pcd", c), aimbot::LogicError);
+  c = sample_cloud(true, true);
+  c.normals[3].z() = INFINITY;
+  EXPECT_THROW(aimbot::io::write_ply(dir + "/a.ply", c), aimbot::LogicError);
+  Eigen::Isometry3d vp = Eigen::Isometry3d::Identity();
+  vp.translation().x() = std::nan("");
+  EXPECT_THROW(aimbot::io::write_pcd(dir + "/a.pcd", sample_cloud(true, true), vp), aimbot::LogicError);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a.ply"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a.pcd"));
+}
+
+TEST(CloudIo, AScanPosesFileReplacesTheViewpointsOfTheScansItNames) {
+  const std::string dir = aimbot::test::temp_dir("scan_poses");
+  Eigen::Isometry3d live = Eigen::Isometry3d::Identity();
+  live.translation() = Eigen::Vector3d(1.0, 2.0, 1.1);
+  const double t0 = 1767225600.25, t1 = 1767225601.5;
+  aimbot::io::write_scan(dir, t0, sample_cloud(true, false), live);
+  aimbot::io::write_scan(dir, t1, sample_cloud(true, false), live);
+  // A better pose for the second scan only (and one for no scan at all).
+  aimbot::hal::StampedPose better;
+  better.stamp = t1;
+  better.T = Eigen::Translation3d(1.02, 1.97, 1.1) * Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ());
+  aimbot::hal::StampedPose stray = better;
+  stray.stamp = t1 + 3.0;
+  aimbot::io::write_tum(dir + "/" + aimbot::io::kScanPosesFile, {better, stray});
+  const auto scans = aimbot::io::read_scan_folder(dir);
+  ASSERT_EQ(scans.size(), 2u);
+  EXPECT_FALSE(scans[0].pose_from_poses_file);
+  EXPECT_TRUE(scans[0].T_world_camera.isApprox(live, 1e-9));
+  EXPECT_TRUE(scans[1].pose_from_poses_file);
+  EXPECT_TRUE(scans[1].T_world_camera.isApprox(better.T, 1e-8));
+  // A malformed poses file is the reader's one-line error naming it.
+  aimbot::test::write_file(dir + "/" + aimbot::io::kScanPosesFile, "1767225601.5 1 2\n");
+  try {
+    aimbot::io::read_scan_folder(dir);
+    ADD_FAILURE() << "a malformed scan_poses.tum was accepted";
+  } catch (const aimbot::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(aimbot::io::kScanPosesFile), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+}

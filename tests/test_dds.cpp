@@ -228,7 +228,7 @@ namespace {
 
 // `aimbot run --ros2-domain` (tools/src/ros2_link.hpp) against dds_peer's
 // robot mode: a simulated SLAM run in a closed room with no task of its own,
-// so the peer's goal_pose drives it.
+// so the peer's cmd_vel (teleop) and then its goal_pose drive it.
 class DdsRun : public Ros2BridgeTest {};
 
 TEST_F(DdsRun, AimbotRunPublishesTheRobotAndDrivesToAGoalPose) {
@@ -244,8 +244,9 @@ TEST_F(DdsRun, AimbotRunPublishesTheRobotAndDrivesToAGoalPose) {
   const std::string out = peer.output();
   EXPECT_EQ(peer.exit_code(), 0) << out << "\naimbot:\n" << r.err;
   EXPECT_NE(r.err.find("ros2: goal_pose x 1.000 m, y 0.000 m, yaw 0.0 deg: navigating"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("cmd_vel received: not applied"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cmd_vel received: driving (teleop)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("1 goal_pose (1 applied)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 cmd_vel (1 applied)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("0 DDS write failures"), std::string::npos) << r.err;
 }
 

@@ -57,6 +57,35 @@ TEST(RobotProgram, DrivesTheSimulatedRobotToAGoalOnItsOwnEstimates) {
   EXPECT_GT(sim.true_distance_m(), 6.0 + 1.0) << "it went around the box";
 }
 
+TEST(RobotProgram, TeleopDrivesTheBaseAndStopsItShortOfAnObstacle) {
+  const Room r = room_with_box(test::temp_dir("teleop"));
+  sim::SimConfig config;
+  config.camera_rate_hz = 0.0;
+  const hal::Pose2 start{2.0, 4.0, 0.0};
+  sim::Simulator sim(r.world, r.robot, config, start);
+  stack::robot::RobotConfig cfg;
+  cfg.localization.mode = stack::robot::LocalizationMode::kSlam;
+  stack::robot::RobotProgram program(sim.interfaces(), r.robot, cfg);
+  // An operator holds "forward 0.4 m/s" at the box (its face at x = 4.5 m)
+  // for 15 s, one command every 0.1 s, then lets go.
+  double next_command_s = 0.0;
+  while (sim.time() < 20.0) {
+    if (sim.time() < 15.0 && sim.time() >= next_command_s) {
+      program.teleop({0.4, 0.0});
+      next_command_s += 0.1;
+    }
+    sim.advance();
+    program.tick();
+  }
+  const hal::Pose2 truth = sim.true_pose();
+  EXPECT_EQ(sim.collisions(), 0);
+  EXPECT_GT(truth.x_m, 3.5) << "it drove";
+  EXPECT_LT(truth.x_m, 4.5 - r.robot.body_radius_m) << "the body reached the box";
+  EXPECT_GT(program.teleop_state().blocked_steps(), 0u);
+  EXPECT_EQ(program.last_command().linear_mps, 0.0) << "let go, it stands";
+  EXPECT_EQ(program.last_command().angular_radps, 0.0);
+}
+
 TEST(RobotProgram, MapsARecordedLogThroughTheReplayBackendUnchanged) {
   const Room r = room_with_box(test::temp_dir("replay"));
   sim::SimConfig config;

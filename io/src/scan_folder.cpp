@@ -9,6 +9,7 @@
 
 #include "aimbot/hal/error.hpp"
 #include "aimbot/io/cloud_io.hpp"
+#include "aimbot/io/tum.hpp"
 
 namespace aimbot::io {
 namespace fs = std::filesystem;
@@ -82,6 +83,19 @@ std::vector<ScanFile> read_scan_folder(const std::string& dir) {
     s.has_pose = c.has_viewpoint;
     s.dropped_non_finite = c.dropped_non_finite;
     scans.push_back(std::move(s));
+  }
+  const fs::path poses_path = fs::path(dir) / kScanPosesFile;
+  if (fs::exists(poses_path, ec)) {
+    std::vector<hal::StampedPose> poses = read_tum(poses_path.string());
+    std::sort(poses.begin(), poses.end(), [](const hal::StampedPose& a, const hal::StampedPose& b) { return a.stamp < b.stamp; });
+    for (ScanFile& s : scans) {
+      const auto it = std::lower_bound(poses.begin(), poses.end(), s.stamp_unix_s - 1e-6,
+                                       [](const hal::StampedPose& p, double t) { return p.stamp < t; });
+      if (it == poses.end() || std::abs(it->stamp - s.stamp_unix_s) > 1e-6) continue;
+      s.T_world_camera = it->T;
+      s.has_pose = true;
+      s.pose_from_poses_file = true;
+    }
   }
   return scans;
 }

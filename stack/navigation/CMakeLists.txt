@@ -6,6 +6,7 @@ add_library(aimbot_stack_navigation
   src/recovery.cpp
   src/navigator.cpp
   src/navigator_plan.cpp
+  src/teleop.cpp
   src/navigation_yaml.cpp
 )
 target_include_directories(aimbot_stack_navigation PUBLIC include)

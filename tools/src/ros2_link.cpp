@@ -33,16 +33,18 @@ Ros2Link::Ros2Link(const hal::dds::Ros2BridgeOptions& options, const hal::RobotD
   laser_ = {options.base_frame, options.laser_frame, robot.T_footprint_laser()};
   std::fprintf(stderr, "ros2: on DDS domain %d%s%s; %s\n", options.domain_id, options.namespace_prefix.empty() ? "" : ", namespace ",
                options.namespace_prefix.c_str(),
-               accept_goals ? "goal_pose sets the robot's navigation goal" : "the scenario's task drives (goal_pose and cmd_vel are ignored)");
+               accept_goals ? "goal_pose sets the robot's navigation goal, cmd_vel drives it (teleop)"
+                            : "the scenario's task drives (goal_pose and cmd_vel are ignored)");
 }
 
 Ros2Link::~Ros2Link() {
   std::fprintf(stderr,
-               "ros2: published %llu scans, %llu maps; received %llu goal_pose (%llu applied), %llu cmd_vel (not applied); "
+               "ros2: published %llu scans, %llu maps; received %llu goal_pose (%llu applied), %llu cmd_vel (%llu applied); "
                "refused %llu goal_pose, %llu cmd_vel; %llu DDS write failures\n",
                static_cast<unsigned long long>(counts_.scans_published), static_cast<unsigned long long>(counts_.maps_published),
                static_cast<unsigned long long>(counts_.goals_received), static_cast<unsigned long long>(counts_.goals_applied),
-               static_cast<unsigned long long>(counts_.cmd_vel_received), static_cast<unsigned long long>(bridge_->rejected_goal_pose()),
+               static_cast<unsigned long long>(counts_.cmd_vel_received), static_cast<unsigned long long>(counts_.cmd_vel_applied),
+               static_cast<unsigned long long>(bridge_->rejected_goal_pose()),
                static_cast<unsigned long long>(bridge_->rejected_cmd_vel()), static_cast<unsigned long long>(bridge_->write_failures()));
 }
 
@@ -90,6 +92,15 @@ void Ros2Link::maybe_publish_map(const stack::robot::RobotProgram& program, hal:
 }
 
 void Ros2Link::take_commands(stack::robot::RobotProgram& program) {
+  if (const std::optional<hal::Twist2> twist = bridge_->take_cmd_vel()) {
+    if (accept_goals_) {
+      program.teleop(*twist);
+      ++counts_.cmd_vel_applied;
+    }
+    if (counts_.cmd_vel_received++ == 0)
+      std::fprintf(stderr, "ros2: cmd_vel received: %s\n",
+                   accept_goals_ ? "driving (teleop)" : "ignored (the scenario's task drives)");
+  }
   if (const std::optional<hal::Pose2> goal = bridge_->take_goal_pose()) {
     ++counts_.goals_received;
     if (accept_goals_) {
@@ -98,10 +109,6 @@ void Ros2Link::take_commands(stack::robot::RobotProgram& program) {
     }
     std::fprintf(stderr, "ros2: goal_pose x %.3f m, y %.3f m, yaw %.1f deg: %s\n", goal->x_m, goal->y_m, goal->yaw_rad * 180.0 / M_PI,
                  accept_goals_ ? "navigating" : "ignored (the scenario's task drives)");
-  }
-  if (bridge_->take_cmd_vel()) {
-    if (counts_.cmd_vel_received++ == 0)
-      std::fprintf(stderr, "ros2: cmd_vel received: not applied (the robot program or a scripted harness commands the base)\n");
   }
 }
 

@@ -21,9 +21,10 @@
 //    task of the scenario's own) the program's navigation goal, yaw included,
 //    replacing the previous one; otherwise counted and ignored, so a remote
 //    tool never fights the scenario's task;
-//  - rt/cmd_vel: counted, never applied: whoever drives in the run (the
-//    robot program's controller every control period, or a scripted
-//    harness every step) would overwrite it at once.
+//  - rt/cmd_vel: with accept_goals, the robot program's teleop command
+//    (RobotProgram::teleop: it holds 0.5 s over the navigator's command and
+//    is refused where the body would reach an obstacle); otherwise counted
+//    and ignored (the scenario's task, or a scripted harness, drives).
 // Each goal and the first cmd_vel are one line on stderr; the destructor
 // prints the counts. Not thread safe (the run loop's thread).
 #pragma once
@@ -63,7 +64,7 @@ class Ros2Link {
 
   struct Counts {
     std::uint64_t scans_published = 0, maps_published = 0;
-    std::uint64_t goals_received = 0, goals_applied = 0, cmd_vel_received = 0;
+    std::uint64_t goals_received = 0, goals_applied = 0, cmd_vel_received = 0, cmd_vel_applied = 0;
   };
   const Counts& counts() const { return counts_; }
 

@@ -53,6 +53,14 @@ void read_recovery(const io::CheckedYaml& y, RecoveryOptions& r) {
   r.timeout_s = y.number("timeout_s", r.timeout_s, 0.1, 600.0);
 }
 
+void read_teleop(const io::CheckedYaml& y, TeleopOptions& o) {
+  o.timeout_s = y.number("timeout_s", o.timeout_s, 0.05, 10.0);
+  o.max_linear_mps = y.number("max_linear_mps", o.max_linear_mps, 0.0, 5.0);
+  o.max_angular_radps = y.number("max_angular_radps", o.max_angular_radps, 0.0, 10.0);
+  o.max_linear_decel_mps2 = y.number("max_linear_decel_mps2", o.max_linear_decel_mps2, 0.05, 20.0);
+  o.lookahead_s = y.number("lookahead_s", o.lookahead_s, 0.0, 10.0);
+}
+
 }  // namespace
 
 void read_navigator_options(const io::CheckedYaml& y, NavigatorOptions& o) {
@@ -71,6 +79,7 @@ void read_navigator_options(const io::CheckedYaml& y, NavigatorOptions& o) {
   read_controller(y.child("controller"), o.controller);
   global_planner::read_global_planner_options(y.child("planner"), o.planner);
   read_recovery(y.child("recovery"), o.recovery);
+  read_teleop(y.child("teleop"), o.teleop);
 }
 
 }  // namespace aimbot::stack::navigation

@@ -66,6 +66,12 @@ RobotProgram::RobotProgram(const hal::RobotInterfaces& io, const hal::RobotDescr
         n.controller.control_period_s = config.control_period_s;
         n.inscribed_radius_m = config.costmap.inflation.inscribed_radius_m;
         return n;
+      }()),
+      teleop_([&] {
+        navigation::TeleopOptions t = config.navigation.teleop;
+        t.max_linear_mps = std::min(t.max_linear_mps, robot.limits.max_linear_mps);
+        t.max_angular_radps = std::min(t.max_angular_radps, robot.limits.max_angular_radps);
+        return t;
       }()) {
   if (!io_.clock) throw InputError("robot program: the backend has no clock");
   if (!io_.laser) throw InputError("robot program: the backend has no LiDAR");
@@ -221,6 +227,8 @@ void RobotProgram::control() {
   command_ = navigator_.step(in);
   if (localizer_.mode() == LocalizationMode::kSlam && !localizer_.localized() && navigator_.status() != navigation::NavStatus::kActive)
     command_ = {0.0, config_.lost_turn_rate_radps};
+  // The remote operator's command, when one holds, wins over the idle turn.
+  if (teleop_.active(now)) command_ = teleop_.step(now, localizer_.T_odom_base(), local_.inflated()).command;
   if (navigator_.wants_costmaps_cleared()) {
     local_.clear_obstacles();
     global_.clear_obstacles();
@@ -254,6 +262,8 @@ void RobotProgram::navigate_to(const navigation::NavGoal& goal) {
 void RobotProgram::start_mission(const MissionOptions& options) { mission_ = std::make_unique<Mission>(options); }
 
 void RobotProgram::cancel_navigation() { navigator_.cancel(io_.clock->now()); }
+
+void RobotProgram::teleop(const hal::Twist2& twist) { teleop_.command(twist, io_.clock->now()); }
 
 void RobotProgram::start_scan_tour(std::vector<ScanStop> stops, double settle_s) { tour_.emplace(std::move(stops), settle_s); }
 
@@ -313,6 +323,7 @@ void RobotProgram::finish() {
   if (config_.drive && io_.drive) io_.drive->command(hal::Twist2{});
   commit_held_shots(true);
   localizer_.finish();
+  write_final_scan_poses();
 }
 
 }  // namespace aimbot::stack::robot

@@ -4,6 +4,10 @@
 // points in the camera's optical frame, VIEWPOINT = the pose estimate
 // T_world_camera at capture. Written atomically (temp file + rename), so a
 // reader never sees half a scan. Names sort in time order.
+// An optional dir/scan_poses.tum (TUM, stamps in Unix seconds) holds later,
+// better estimates of the cameras' poses (the robot's SLAM after its final
+// optimization): a scan whose stamp is in it (within 1 us) takes that pose
+// instead of its VIEWPOINT.
 #pragma once
 
 #include <string>
@@ -21,6 +25,7 @@ struct ScanFile {
   hal::PointCloud cloud;
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
   bool has_pose = false;       // VIEWPOINT present and not PCL's identity default
+  bool pose_from_poses_file = false;  // T_world_camera from scan_poses.tum
   std::size_t dropped_non_finite = 0;
 };
 
@@ -38,7 +43,10 @@ std::string write_scan(const std::string& dir, double stamp_unix_s, const hal::P
 // Every pc_*.pcd in dir, in name (= time) order. Throws InputError naming
 // the folder (missing, not a folder, unreadable, no scans) or the file: one
 // that is not a regular file (a FIFO or folder named pc_*.pcd is refused, not
-// skipped) or malformed (naming the header key, see cloud_io.hpp).
+// skipped) or malformed (naming the header key, see cloud_io.hpp), or a
+// malformed scan_poses.tum (naming its line).
 std::vector<ScanFile> read_scan_folder(const std::string& dir);
+
+inline constexpr const char* kScanPosesFile = "scan_poses.tum";
 
 }  // namespace aimbot::io

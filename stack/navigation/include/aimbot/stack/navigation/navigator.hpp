@@ -21,6 +21,7 @@
 #include "aimbot/stack/global_planner/global_planner.hpp"
 #include "aimbot/stack/navigation/controller.hpp"
 #include "aimbot/stack/navigation/recovery.hpp"
+#include "aimbot/stack/navigation/teleop.hpp"
 
 namespace aimbot::stack::navigation {
 
@@ -49,6 +50,7 @@ struct NavigatorOptions {
   ControllerOptions controller;
   global_planner::GlobalPlannerOptions planner;
   RecoveryOptions recovery;
+  TeleopOptions teleop;              // remote velocity commands (the robot program's, not the navigator's)
   double replan_period_s = 5.0;      // periodic replanning (the map or the estimate moved)
   double path_check_period_s = 0.5;  // the rest of the path checked on the global costmap; replan when blocked
   double blocked_replan_s = 1.0;     // blocked this long: replan at once

@@ -51,6 +51,15 @@ class RobotProgram : private RobotActions {
   // --- tasks ---
   void navigate_to(const navigation::NavGoal& goal) override;
   void cancel_navigation();
+  // A remote velocity command (ROS 2's cmd_vel). While it holds
+  // (stack.navigation.teleop.timeout_s) it overrides the navigator's command,
+  // as a twist mux gives teleop priority: a drive under way goes on once the
+  // operator lets go (or fails on its progress check). Clamped to the base's
+  // limits, its linear part refused where the local costmap shows the body
+  // would reach an obstacle (navigation/teleop.hpp). For a robot with no
+  // task of its own: the composition root decides who may call it.
+  void teleop(const hal::Twist2& twist);
+  const navigation::Teleop& teleop_state() const { return teleop_; }
   // Visits the stops (map frame) and saves the planned shots as scans.
   void start_scan_tour(std::vector<ScanStop> stops, double settle_s = 0.3);
   // Plans scans on the robot's current map (saved or SLAM) from where it
@@ -118,6 +127,7 @@ class RobotProgram : private RobotActions {
   // lost (the tour asks again). At the end (finish) the frames still held
   // are written unless the robot is lost.
   void commit_held_shots(bool at_end = false);
+  void write_final_scan_poses() const;
   void point_camera(double pan_rad, double tilt_rad) override;
   bool camera_still() const override;
   bool capture_pending() const override { return capture_requested_; }
@@ -137,6 +147,7 @@ class RobotProgram : private RobotActions {
   costmap::GlobalCostmap global_;
   costmap::LocalCostmap local_;
   navigation::Navigator navigator_;
+  navigation::Teleop teleop_;
   std::optional<ScanTour> tour_;
   std::unique_ptr<Mission> mission_;
   int survey_turns_left_ = 0;
@@ -151,6 +162,7 @@ class RobotProgram : private RobotActions {
   double pan_target_rad_ = 0.0, tilt_target_rad_ = 0.0;
   std::size_t scans_saved_ = 0;
   std::vector<hal::Stamp> saved_scan_stamps_;
+  std::vector<Eigen::Isometry3d> saved_scan_T_base_camera_;  // footprint to camera, per saved scan
   struct HeldShot {
     hal::RgbdFrame frame;
     Eigen::Isometry3d T_map_camera;
