@@ -84,8 +84,11 @@ Raycaster::Raycaster(const std::vector<TriangleMesh>& surfaces, const std::vecto
     : impl_(std::make_unique<Impl>()), surfaces_(surfaces), obstacles_(obstacles),
       obstacle_poses_(obstacles.size(), Eigen::Isometry3f::Identity()) {
   // One thread: the simulator is measured and run on one core, and a fixed
-  // thread count keeps BVH builds reproducible.
-  impl_->device = rtcNewDevice("threads=1");
+  // thread count keeps BVH builds reproducible. At most AVX2: Embree picks
+  // its kernels (BVH width, packet code) by the CPU, and AVX-512 ones give
+  // other last bits, so the same scenario would score differently on another
+  // machine.
+  impl_->device = rtcNewDevice("threads=1,max_isa=avx2");
   AIMBOT_CHECK(impl_->device != nullptr, "rtcNewDevice failed");
   impl_->static_scene = build_mesh_scene(impl_->device, surfaces_);
   if (obstacles_.empty()) {
