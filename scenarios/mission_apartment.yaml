@@ -29,11 +29,14 @@ criteria:
   - {metric: ate_rmse_m, op: "<=", threshold: 0.03}
   - {metric: collisions, op: "==", threshold: 0}
   # Model RMS at the goal since the scans take the poses of SLAM's optimized
-  # trajectory (8.4 mm; 11.6 mm with the live poses). Completeness of all
+  # trajectory (9.2 mm; 12.0 mm with the live poses). Completeness of all
   # scannable wall surface below the goal (0.95), so a floor at the measured
-  # level: 0.918 (0.844 with the live poses).
+  # level: 0.914 (0.848 with the live poses).
   - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.01}
   - {metric: recon_completeness, op: ">=", threshold: 0.91}
   # The path against the same explorer with perfect mapping and motion
   # (0.83x; 1.41x before).
   - {metric: exploration_path_ratio, op: "<=", threshold: 1.3}
+  # Every scan fused at the pose of SLAM's optimized trajectory (the robot
+  # program's scans/scan_poses.tum), not the live one it was written with.
+  - {metric: recon_scans_on_optimized_poses, op: ">=", threshold: 1}

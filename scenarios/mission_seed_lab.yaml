@@ -34,3 +34,6 @@ criteria:
   # Of all the scannable wall surface. The goal is 0.95; measured 0.944
   # (the plan misses the pillar's far side and corners behind bins): a floor.
   - {metric: recon_completeness, op: ">=", threshold: 0.93}
+  # Every scan fused at the pose of SLAM's optimized trajectory (the robot
+  # program's scans/scan_poses.tum), not the live one it was written with.
+  - {metric: recon_scans_on_optimized_poses, op: ">=", threshold: 1}

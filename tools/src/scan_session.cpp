@@ -116,8 +116,16 @@ void ScanScoring::finish(const Eigen::Isometry3d& T_world_est, const hal::Occupa
   std::vector<io::ScanFile> files = io::read_scan_folder(scans_dir_);
   // The robot's own estimates, as it saved them.
   std::vector<Eigen::Isometry3d> estimate;
-  for (const io::ScanFile& f : files) estimate.push_back(f.T_world_camera);
+  std::size_t optimized = 0;
+  for (const io::ScanFile& f : files) {
+    estimate.push_back(f.T_world_camera);
+    optimized += f.pose_from_poses_file;
+  }
   AIMBOT_CHECK(estimate.size() == truth_.size(), "one true pose per saved scan");
+  // Scans whose pose came from the robot's optimized trajectory
+  // (io::kScanPosesFile) rather than from the live estimate they were
+  // written with.
+  report.set("recon_scans_on_optimized_poses", static_cast<double>(optimized) / static_cast<double>(files.size()));
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const ReconstructOutput out = reconstruct_scans(std::move(files), run_.options, out_dir_ + "/reconstruction");
   const auto& r = out.result;
