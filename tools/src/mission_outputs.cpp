@@ -45,8 +45,7 @@ void score_mission(const stack::robot::Mission& mission, const stack::robot::Sca
   r.set("explored_fraction", eval::explored_fraction(area, slam_map, T_world_map));
   // The map judged on what a LiDAR could see from anywhere the robot can
   // go (a solid cabinet's inside is no mapping error; a room never entered is).
-  hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
-  paint_doors_shut_for_good(sim, body);
+  const hal::OccupancyGrid body = body_obstacles_at_end(sim, robot);
   const eval::TruthPaths paths(body, robot.body_radius_m);
   const hal::OccupancyGrid centres = paths.reachable_area(Eigen::Vector2d(start.x_m, start.y_m), 0.0);
   std::vector<hal::StampedPose> vantage;

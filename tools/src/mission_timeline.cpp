@@ -22,10 +22,14 @@ void paint_doors_shut_for_good(const sim::Simulator& sim, hal::OccupancyGrid& gr
   }
 }
 
-hal::OccupancyGrid reachable_free_area(const sim::Simulator& sim, const hal::RobotDescription& robot, const hal::Pose2& start) {
+hal::OccupancyGrid body_obstacles_at_end(const sim::Simulator& sim, const hal::RobotDescription& robot) {
   hal::OccupancyGrid body = sim::body_obstacles(sim.scene(), 0.05, robot.body_height_m, 0.05);
   paint_doors_shut_for_good(sim, body);
-  const eval::TruthPaths paths(body, robot.body_radius_m);
+  return body;
+}
+
+hal::OccupancyGrid reachable_free_area(const sim::Simulator& sim, const hal::RobotDescription& robot, const hal::Pose2& start) {
+  const eval::TruthPaths paths(body_obstacles_at_end(sim, robot), robot.body_radius_m);
   return paths.reachable_area(Eigen::Vector2d(start.x_m, start.y_m), robot.body_radius_m);
 }
 

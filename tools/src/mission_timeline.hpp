@@ -28,6 +28,9 @@ hal::OccupancyGrid reachable_free_area(const sim::Simulator& sim, const hal::Rob
 // The building as the mission ends: every door shut for good painted into
 // `grid` (world frame) as the post that shuts it, occupied (100).
 void paint_doors_shut_for_good(const sim::Simulator& sim, hal::OccupancyGrid& grid);
+// What the body can hit (sim::body_obstacles at 5 cm, table tops included)
+// in the building as the mission ends.
+hal::OccupancyGrid body_obstacles_at_end(const sim::Simulator& sim, const hal::RobotDescription& robot);
 
 class MissionTimeline {
  public:
