@@ -11,6 +11,7 @@
 #include "aimbot/io/tum.hpp"
 #include "aimbot/sim/groundtruth.hpp"
 #include "aimbot/sim/simulator.hpp"
+#include "aimbot/stack/robot/robot_config_yaml.hpp"
 #include "aimbot/stack/robot/robot_program.hpp"
 #include "scripted_harness.hpp"
 #include "test_util.hpp"
@@ -174,6 +175,25 @@ TEST(ScanTour, AShotWhoseFrameNeverComesIsCountedAndTheTourEnds) {
   EXPECT_EQ(tour.stats().shots_taken, 0);
   EXPECT_EQ(tour.stats().stops_reached, 2);
   EXPECT_GE(robot.t, 4 * kCaptureTimeout_s);
+}
+
+TEST(RobotConfig, SlamsScanGraphRefinementIsAKeyAndATypoIsNamed) {
+  const std::string dir = test::temp_dir("robot_config");
+  auto load = [&](const std::string& text) {
+    const io::CheckedYaml y = io::CheckedYaml::load_file(test::write_file(dir + "/c.yaml", text));
+    stack::robot::RobotConfig c;
+    stack::robot::read_robot_config(y, c);
+    y.reject_unknown_keys();
+    return c;
+  };
+  EXPECT_TRUE(load("localization: {mode: slam}\n").localization.mapping.slam.refine_scan_graph);
+  EXPECT_FALSE(load("localization: {mode: slam, scan_graph: false}\n").localization.mapping.slam.refine_scan_graph);
+  try {
+    load("localization: {mode: slam, scan_grahp: false}\n");
+    ADD_FAILURE() << "a misspelt key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scan_grahp"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

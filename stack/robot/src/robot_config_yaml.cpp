@@ -15,6 +15,7 @@ void read_localization(const io::CheckedYaml& y, LocalizationOptions& o, bool* h
                     {{"odometry", LocalizationMode::kOdometry}, {"slam", LocalizationMode::kSlam}, {"amcl", LocalizationMode::kAmcl}});
   o.mapping.use_odometry = y.boolean("use_odometry", o.mapping.use_odometry);
   o.mapping.slam.loop_closure = y.boolean("loop_closure", o.mapping.slam.loop_closure);
+  o.mapping.slam.refine_scan_graph = y.boolean("scan_graph", o.mapping.slam.refine_scan_graph);
   o.global_start = y.boolean("global_start", o.global_start);
   o.amcl_feed = y.choice("feed", o.amcl_feed, {{"ekf", AmclFeed::kEkf}, {"odometry", AmclFeed::kOdometry}});
   o.map_refresh_period_s = y.number("map_refresh_period_s", o.map_refresh_period_s, 0.1, 3600.0);

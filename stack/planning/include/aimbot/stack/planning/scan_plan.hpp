@@ -34,7 +34,10 @@ struct ScanPlanConfig {
   CameraModel camera;
   double robot_radius_m = 0.30;
   double inflation_margin_m = 0.05;     // added to the radius for the path grid
-  double coverage_resolution_m = 0.1;   // the visibility / path grid
+  // The visibility / path grid. 5 cm, not 10: in 10 cm cells a ray that
+  // grazes a cabinet's side or a post's flank hits the cell, so the plan
+  // counts as seen faces the camera only skims, and leaves them unplanned.
+  double coverage_resolution_m = 0.05;
   std::optional<Eigen::Vector2d> start_m;  // the robot's position; nullopt: free start
 };
 
