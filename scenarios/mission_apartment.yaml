@@ -19,7 +19,7 @@ reconstruction:
   enabled: true
   pose_prior: absolute
   max_correction_m: 0.05
-  max_correction_deg: 3
+  max_correction_deg: 0.5  # SLAM-optimized poses are off by ~0.1 deg: a larger turn is a misfit
   cluster_filter: false
 criteria:
   - {metric: mission_completed, op: "==", threshold: 1}
@@ -29,11 +29,11 @@ criteria:
   - {metric: ate_rmse_m, op: "<=", threshold: 0.03}
   - {metric: collisions, op: "==", threshold: 0}
   # Model RMS at the goal since the scans take the poses of SLAM's optimized
-  # trajectory (9.2 mm; 12.0 mm with the live poses). Completeness of all
+  # trajectory (9.5 mm; 12.0 mm with the live poses). Completeness of all
   # scannable wall surface below the goal (0.95), so a floor at the measured
-  # level: 0.914 (0.848 with the live poses).
+  # level: 0.924 (0.914 with the planner's 10 cm grid, 0.848 live poses).
   - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.01}
-  - {metric: recon_completeness, op: ">=", threshold: 0.91}
+  - {metric: recon_completeness, op: ">=", threshold: 0.92}
   # The path against the same explorer with perfect mapping and motion
   # (0.83x; 1.41x before).
   - {metric: exploration_path_ratio, op: "<=", threshold: 1.3}

@@ -19,7 +19,7 @@ reconstruction:
   enabled: true
   pose_prior: absolute
   max_correction_m: 0.05
-  max_correction_deg: 3
+  max_correction_deg: 0.5  # SLAM-optimized poses are off by ~0.1 deg: a larger turn is a misfit
   cluster_filter: false
 criteria:
   - {metric: mission_completed, op: "==", threshold: 1}

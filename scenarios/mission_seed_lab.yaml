@@ -19,7 +19,7 @@ reconstruction:
   enabled: true
   pose_prior: absolute
   max_correction_m: 0.05
-  max_correction_deg: 3
+  max_correction_deg: 0.5  # SLAM-optimized poses are off by ~0.1 deg: a larger turn is a misfit
   cluster_filter: false
 criteria:
   - {metric: mission_completed, op: "==", threshold: 1}
@@ -31,9 +31,9 @@ criteria:
   # The path against the same explorer with perfect mapping and motion.
   - {metric: exploration_path_ratio, op: "<=", threshold: 1.3}
   - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.01}
-  # Of all the scannable wall surface. The goal is 0.95; measured 0.944
-  # (the plan misses the pillar's far side and corners behind bins): a floor.
-  - {metric: recon_completeness, op: ">=", threshold: 0.93}
+  # Of all the scannable wall surface: the goal, met since the planner's
+  # grid is 5 cm (0.949 on 10 cm cells, which took grazed sides for seen).
+  - {metric: recon_completeness, op: ">=", threshold: 0.95}
   # Every scan fused at the pose of SLAM's optimized trajectory (the robot
   # program's scans/scan_poses.tum), not the live one it was written with.
   - {metric: recon_scans_on_optimized_poses, op: ">=", threshold: 1}

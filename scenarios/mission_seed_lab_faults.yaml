@@ -27,13 +27,13 @@ reconstruction:
   enabled: true
   pose_prior: absolute
   max_correction_m: 0.05
-  max_correction_deg: 3
+  max_correction_deg: 0.5  # SLAM-optimized poses are off by ~0.1 deg: a larger turn is a misfit
   cluster_filter: false
 faults:
   - {kind: imu_bias_step, at_s: 10, gyro_bias_radps: 0.005}
   - {kind: lidar_silent, at_s: 15, duration_s: 3}
   - {kind: wheel_slip, at_s: 22, duration_s: 2, slip: 0.4}
-  - {kind: camera_drop, at_s: 91, duration_s: 4}
+  - {kind: camera_drop, at_s: 112.2, duration_s: 2}
   - {kind: person, at_s: 85, duration_s: 20, x_m: 5.6, y_m: 1.7}
   - {kind: exposure_jump, at_s: 100, gain: 1.6}
 criteria:
@@ -42,7 +42,7 @@ criteria:
   - {metric: explored_fraction, op: ">=", threshold: 0.99}
   - {metric: ate_rmse_m, op: "<=", threshold: 0.03}
   - {metric: recon_accuracy_rms_m, op: "<=", threshold: 0.01}
-  - {metric: recon_completeness, op: ">=", threshold: 0.93}
+  - {metric: recon_completeness, op: ">=", threshold: 0.95}
   - {metric: faults_injected, op: "==", threshold: 6}
   # The frames lost while the camera dropped them were asked for again.
   - {metric: tour_shots_failed, op: "==", threshold: 0}
