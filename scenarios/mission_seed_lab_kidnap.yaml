@@ -1,8 +1,7 @@
 # Issue 14 part 5: the seed_lab mission with the robot carried away in the
 # middle of its scan tour (at 106 s, standing at a stop, from the east side
-# to the room's middle). The time is the tour's: a new plan moves its stops,
-# and at 100 s the 5 cm plan's robot is driving, where SLAM does not notice
-# a carry to a view that half fits (README, reliability: not fixed yet).
+# to the room's middle). The time is the tour's: a new plan moves its stops.
+# The same carry while it drives is mission_seed_lab_kidnap_driving.
 # Odometry does not see it. The robot must notice (SLAM's checks stop
 # fitting: lost), stop shooting, turn in place until SLAM places it again
 # on its own map, take again the shot the jump spoiled, and finish the

@@ -154,7 +154,13 @@ bool GraphSlam::place_by_local_match(Placement& p, const std::vector<Eigen::Vect
   p.local = match_local(submap, points, predicted);
   p.matched = p.match_now ? submap : -1;
   last_match_stamp_s_ = stamp;
-  if (p.local.ok && p.local.score >= options_.min_local_score) {
+  // A match that scores yet sees a quarter of the scan through the map's
+  // walls is a half fit: a robot carried, while it drove, to a view that
+  // resembles the map near where odometry puts it. It counts as failed.
+  const bool fits = p.local.ok && p.local.score >= options_.min_local_score &&
+                    (options_.lost_after_failed_matches == 0 ||
+                     contradiction(submap, points, compose(T_map_anchor, p.local.pose), true) < options_.lost_min_contradiction);
+  if (fits) {
     if (p.match_now) p.T_map_scan = compose(T_map_anchor, p.local.pose);
     failed_matches_ = 0;
     scans_before_doubt_ = scans_.size() + 1;

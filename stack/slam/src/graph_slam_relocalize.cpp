@@ -21,17 +21,38 @@ void GraphSlam::become_lost() {
   if (scans_before_doubt_ < scans_.size()) scans_.resize(scans_before_doubt_);
 }
 
-double GraphSlam::contradiction(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& T_map_scan) const {
+double GraphSlam::contradiction(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& T_map_scan,
+                                bool through_walls_only) const {
   const Submap& sm = *submaps_[static_cast<std::size_t>(submap)];
   if (!sm.grid || !sm.fine || points.empty()) return 0.0;
   const hal::Pose2 T = between(node_pose(sm.anchor), T_map_scan);
   constexpr float kFreeLogOdds = -0.619f;  // p < 0.35, as to_occupancy_grid's free
+  constexpr float kWallLogOdds = 1.39f;     // p > 0.8: a surface seen again and again
+  constexpr int kNearEnd = 3;               // cells before the point: a wall it ends at
+  // Beams start at the laser, not the base: from the base a robot in a
+  // doorway would see past the jamb through it.
+  const Eigen::Vector2i c0 = sm.grid->cell_of(graph_slam_detail::apply(T, Eigen::Vector2d(T_base_laser_.x_m, T_base_laser_.y_m)));
+  // The beam passed through a wall the map is sure of (the scan's far side
+  // lands behind the room's walls, where nothing was seen, so only its
+  // path shows the misfit).
+  auto through_wall = [&](const Eigen::Vector2i& c) {
+    const Eigen::Vector2i d = c - c0;
+    const int n = std::max(std::abs(d.x()), std::abs(d.y()));
+    for (int i = 1; i < n - kNearEnd; ++i) {
+      const double f = static_cast<double>(i) / n;
+      const int x = c0.x() + static_cast<int>(std::lround(f * d.x())), y = c0.y() + static_cast<int>(std::lround(f * d.y()));
+      if (sm.grid->log_odds(x, y) > kWallLogOdds) return true;
+    }
+    return false;
+  };
   std::size_t against = 0;
   for (const Eigen::Vector2d& p : points) {
     const Eigen::Vector2i c = sm.grid->cell_of(graph_slam_detail::apply(T, p));
     // Seen free, and no surface within the field's reach (a point just off
     // a wall is a small misalignment, not a contradiction).
-    if (sm.grid->observed(c.x(), c.y()) && sm.grid->log_odds(c.x(), c.y()) < kFreeLogOdds && sm.fine->at(c.x(), c.y()) <= 0.0f)
+    const bool on_open_floor =
+        sm.grid->observed(c.x(), c.y()) && sm.grid->log_odds(c.x(), c.y()) < kFreeLogOdds && sm.fine->at(c.x(), c.y()) <= 0.0f;
+    if ((!through_walls_only && on_open_floor) || through_wall(c))
       ++against;
   }
   return static_cast<double>(against) / static_cast<double>(points.size());

@@ -74,7 +74,10 @@ struct GraphSlamOptions {
   // `lost_after_failed_matches` consecutive failed scan-to-submap matches
   // (0: never) whose points, at least `lost_min_contradiction` of them, lie
   // on cells the submap has seen free with no surface near (a scan of new
-  // ground fails to match without contradicting anything) the robot is lost. While lost, scans enter neither the map
+  // ground fails to match without contradicting anything) the robot is lost;
+  // a match that scores but sends that share of its beams through the
+  // submap's sure walls fails too (carried, while driving, to a view that
+  // half fits the map near the prediction). While lost, scans enter neither the map
   // nor the trajectory, and every `relocalize_period_s` the scan is searched
   // in every submap (`relocalize_window` around its centre, all headings).
   // A best match of at least `relocalize_min_score` that the next
@@ -194,7 +197,12 @@ class GraphSlam {
   void become_lost();
   // Fraction of `points` (base frame) at T_map_scan on cells the submap has
   // seen free, away from every surface.
-  double contradiction(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& T_map_scan) const;
+  // Share of the points on open floor the submap has seen (far from any
+  // surface) or whose beam passed through one of its sure walls; with
+  // `through_walls_only`, only the latter (a door shut or a person in the
+  // way puts points on open floor, only a wrong pose sees through walls).
+  double contradiction(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& T_map_scan,
+                       bool through_walls_only = false) const;
   void optimize();
   hal::Pose2 node_pose(int node) const { return graph_.poses()[static_cast<std::size_t>(node)]; }
 
