@@ -77,9 +77,9 @@ struct GraphSlamOptions {
   // ground fails to match without contradicting anything) the robot is lost;
   // a match that scores but sends that share of its beams through the
   // submap's sure walls fails too (carried, while driving, to a view that
-  // half fits the map near the prediction). While lost, scans enter neither the map
-  // nor the trajectory, and every `relocalize_period_s` the scan is searched
-  // in every submap (`relocalize_window` around its centre, all headings).
+  // half fits the map near the prediction). While lost, scans enter neither
+  // the map nor the trajectory, and every `relocalize_period_s` the scan is
+  // searched in every submap (`relocalize_window` around its centre, all headings).
   // A best match of at least `relocalize_min_score` that the next
   // `relocalize_confirmations` searches confirm, each where odometry says
   // the robot went since (the navigator turns a lost robot), over views
@@ -195,12 +195,11 @@ class GraphSlam {
   bool place_by_local_match(Placement& p, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& predicted,
                             hal::Stamp stamp);
   void become_lost();
-  // Fraction of `points` (base frame) at T_map_scan on cells the submap has
-  // seen free, away from every surface.
-  // Share of the points on open floor the submap has seen (far from any
-  // surface) or whose beam passed through one of its sure walls; with
-  // `through_walls_only`, only the latter (a door shut or a person in the
-  // way puts points on open floor, only a wrong pose sees through walls).
+  // Share of `points` (base frame) at T_map_scan on open floor the submap
+  // has seen (far from any surface) or whose beam, traced from the laser,
+  // passed through one of its sure walls; with `through_walls_only`, only
+  // the latter (a door shut or a person in the way puts points on open
+  // floor, only a wrong pose sees through walls).
   double contradiction(int submap, const std::vector<Eigen::Vector2d>& points, const hal::Pose2& T_map_scan,
                        bool through_walls_only = false) const;
   void optimize();

@@ -8,7 +8,8 @@
 namespace aimbot::stack::robot {
 
 // Keys: localization: {mode: odometry|slam|amcl, use_odometry, loop_closure,
-// scan_graph (SLAM's final scan-level refinement, scan_graph.hpp), global_start, feed: ekf|odometry, initial_pose: {x_m, y_m, yaw_deg}},
+// scan_graph (SLAM's final scan-level refinement, scan_graph.hpp),
+// global_start, feed: ekf|odometry, initial_pose: {x_m, y_m, yaw_deg}},
 // costmap: {costmap_yaml.hpp}, navigation: {navigation_yaml.hpp},
 // scans: {save: off|every_frame|requested, depth_smoothing_px,
 // depth_smoothing_sigma_k, depth_smoothing_gate_sigmas}, control_period_s,
