@@ -126,8 +126,12 @@ target_link_libraries(test_replay_backend PRIVATE aimbot_hal_replay)
 
 aimbot_test(test_correlative_matcher test_correlative_matcher.cpp)
 target_link_libraries(test_correlative_matcher PRIVATE aimbot_stack_slam)
+aimbot_test(test_branch_and_bound test_branch_and_bound.cpp)
+target_link_libraries(test_branch_and_bound PRIVATE aimbot_stack_slam)
 aimbot_test(test_graph_slam_lost test_graph_slam_lost.cpp)
 target_link_libraries(test_graph_slam_lost PRIVATE aimbot_stack_slam)
+aimbot_test(test_graph_slam_global test_graph_slam_global.cpp)
+target_link_libraries(test_graph_slam_global PRIVATE aimbot_stack_slam)
 
 aimbot_test(test_reconstruction test_reconstruction.cpp test_colour_reconstruction.cpp test_rgbd_cloud.cpp)
 target_link_libraries(test_reconstruction PRIVATE aimbot_stack_reconstruction aimbot_eval aimbot_io)

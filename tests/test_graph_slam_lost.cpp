@@ -8,27 +8,21 @@
 #include <vector>
 
 #include "aimbot/stack/graph_slam.hpp"
+#include "segment_world.hpp"
 
 namespace {
 
 using aimbot::hal::LaserScan;
 using aimbot::hal::Pose2;
 using aimbot::stack::GraphSlam;
-
-struct Segment {
-  Eigen::Vector2d a, b;
-};
+using aimbot::test::scan_at;
+using aimbot::test::Segment;
 
 // Room A (0..8 x 0..6) with a few boxes, so that no two places look alike;
 // room B (10..14 x 0..4), closed, never seen from A.
 std::vector<Segment> world() {
   std::vector<Segment> w;
-  auto box = [&](double x0, double y0, double x1, double y1) {
-    w.push_back({{x0, y0}, {x1, y0}});
-    w.push_back({{x1, y0}, {x1, y1}});
-    w.push_back({{x1, y1}, {x0, y1}});
-    w.push_back({{x0, y1}, {x0, y0}});
-  };
+  auto box = [&](double x0, double y0, double x1, double y1) { aimbot::test::add_box(w, x0, y0, x1, y1); };
   box(0, 0, 8, 6);
   box(2.5, 2.2, 3.1, 2.6);
   box(5.6, 3.8, 6.6, 4.3);
@@ -37,33 +31,6 @@ std::vector<Segment> world() {
   box(10, 0, 14, 4);
   box(11.2, 1.0, 11.8, 2.9);
   return w;
-}
-
-LaserScan scan_at(const std::vector<Segment>& w, const Pose2& T_world_laser, double stamp) {
-  LaserScan s;
-  s.stamp = stamp;
-  s.angle_min_rad = static_cast<float>(-0.75 * M_PI);
-  s.angle_increment_rad = static_cast<float>(M_PI / 360.0);
-  s.angle_max_rad = s.angle_min_rad + 540 * s.angle_increment_rad;
-  s.range_min_m = 0.05f;
-  s.range_max_m = 20.0f;
-  const Eigen::Vector2d o(T_world_laser.x_m, T_world_laser.y_m);
-  for (int i = 0; i <= 540; ++i) {
-    const double a = T_world_laser.yaw_rad + s.angle_min_rad + i * s.angle_increment_rad;
-    const Eigen::Vector2d d(std::cos(a), std::sin(a));
-    double best = INFINITY;
-    for (const Segment& g : w) {
-      const Eigen::Vector2d e = g.b - g.a;
-      const double den = d.x() * e.y() - d.y() * e.x();
-      if (std::abs(den) < 1e-12) continue;
-      const Eigen::Vector2d q = g.a - o;
-      const double t = (q.x() * e.y() - q.y() * e.x()) / den;
-      const double u = (q.x() * d.y() - q.y() * d.x()) / den;
-      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
-    }
-    s.ranges_m.push_back(best < 20.0 ? static_cast<float>(best) : INFINITY);
-  }
-  return s;
 }
 
 // Feeds the robot's motion; odometry sees only the motion it drives, never

@@ -5,9 +5,11 @@ add_library(aimbot_stack_slam
   src/probability_grid.cpp
   src/submap_field.cpp
   src/correlative_matcher.cpp
+  src/branch_and_bound.cpp
   src/graph_slam.cpp
   src/graph_slam_outputs.cpp
   src/graph_slam_relocalize.cpp
+  src/graph_slam_global.cpp
   src/scan_graph.cpp
 )
 target_include_directories(aimbot_stack_slam PUBLIC include)

@@ -31,7 +31,7 @@ const char* kUsage =
     "  aimbot sense WORLD.sdf --pose X Y YAW_DEG --out DIR [--pan DEG] [--tilt DEG] [--seed N]\n"
     "  aimbot world export WORLD.sdf --out DIR [--resolution M] [--spacing M]\n"
     "  aimbot world generate --seed N --out FILE.sdf\n"
-    "  aimbot slam LOG.bag|LOG.clf --out DIR [--front-end graph|pipeline] [--no-odometry] [--no-loop-closure]\n"
+    "  aimbot slam LOG.bag|LOG.clf --out DIR [--front-end graph|pipeline] [--no-odometry] [--no-loop-closure] [--no-global-loops]\n"
     "  aimbot slam-eval TRAJECTORY.tum RELATIONS [--min-span-s S] [--max-span-s S]\n"
     "  aimbot compare-pose SCENARIO.yaml\n"
     "  aimbot plan MAP.yaml --out DIR [--config PLAN.yaml] [--start X Y]\n"

@@ -133,13 +133,14 @@ int cmd_sense(int argc, char** argv) {
 }
 
 int cmd_slam(int argc, char** argv) {
-  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--no-odometry", 0}, {"--no-loop-closure", 0}, {"--front-end", 1}});
+  const Args a = parse_args(argc, argv, 2, {{"--out", 1}, {"--no-odometry", 0}, {"--no-loop-closure", 0}, {"--no-global-loops", 0}, {"--front-end", 1}});
   if (a.positional.size() != 1) throw InputError("command line: slam takes one LOG (ROS 1 bag or CARMEN log)");
   aimbot::tools::SlamCommandOptions o;
   o.log_path = a.positional[0];
   o.out_dir = a.need("--out");
   o.use_odometry = a.flag("--no-odometry") == nullptr;
   o.loop_closure = a.flag("--no-loop-closure") == nullptr;
+  o.global_loop_closure = a.flag("--no-global-loops") == nullptr;
   if (a.flag("--front-end")) o.front_end = a.need("--front-end");
   return aimbot::tools::slam_command(o);
 }

@@ -56,6 +56,7 @@ int slam_command(const SlamCommandOptions& o) {
   const hal::Pose2 T_base_laser{};
   stack::GraphSlamOptions options;
   options.loop_closure = o.loop_closure;
+  options.global_loop_closure = o.global_loop_closure;
   std::unique_ptr<stack::GraphSlam> graph;
   std::unique_ptr<stack::MappingPipeline> pipeline;
   if (o.front_end == "pipeline") {
@@ -117,7 +118,8 @@ int slam_command(const SlamCommandOptions& o) {
   const nlohmann::ordered_json timing = {
       {"log", o.log_path}, {"scans", st.scans}, {"skipped_scans", st.skipped_scans}, {"keyframes", st.keyframes},
       {"submaps", st.submaps}, {"local_fallbacks", st.local_fallbacks}, {"loop_searches", st.loop_searches},
-      {"loop_closures", st.loop_closures}, {"optimizations", st.optimizations}, {"optimize_iterations", st.optimize_iterations},
+      {"loop_closures", st.loop_closures}, {"global_searches", st.global_searches}, {"global_matches", st.global_matches},
+      {"global_closures", st.global_closures}, {"global_search_s", st.global_search_s}, {"optimizations", st.optimizations}, {"optimize_iterations", st.optimize_iterations},
       {"lost_events", st.lost_events}, {"lost_scans", st.lost_scans}, {"relocalizations", st.relocalizations},
       {"relocalize_s", st.relocalize_s},
       {"scan_graph_edges", st.scan_graph.sequential_edges + st.scan_graph.loop_edges},

@@ -11,6 +11,7 @@ struct SlamCommandOptions {
   std::string out_dir;
   bool use_odometry = true;
   bool loop_closure = true;
+  bool global_loop_closure = true;  // the wide search after long loops (graph front end)
   // "graph": graph SLAM matching every scan against submaps (default);
   // "pipeline": PLICP scan matcher + EKF, graph SLAM for loops and the map.
   std::string front_end = "graph";

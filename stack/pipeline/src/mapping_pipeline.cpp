@@ -22,6 +22,9 @@ GraphSlamOptions MappingPipelineOptions::default_slam_options() {
   // ties consecutive submaps together, and re-matching them adds only their
   // discretisation error.
   o.loop_min_node_gap = 3 * o.keyframes_per_submap;
+  // Rooms and flats, not hospitals: the EKF's drift never outgrows the
+  // narrow window there, and a wide search would only add aliases.
+  o.global_loop_closure = false;
   // Live, a kidnapped robot must notice (graph_slam.hpp, lost and found).
   o.lost_after_failed_matches = 3;
   return o;

@@ -5,7 +5,9 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "aimbot/stack/branch_and_bound.hpp"
 #include "aimbot/stack/pose_graph.hpp"
+#include "cell_floor.hpp"
 
 namespace aimbot::stack {
 
@@ -24,14 +26,7 @@ double angular_step(const std::vector<Eigen::Vector2d>& points, double resolutio
   return std::acos(std::max(-1.0, 1.0 - resolution_m * resolution_m / (2.0 * max_range * max_range)));
 }
 
-// floor(v) as an int for |v| up to 1e9 (clamped beyond: a pose gone wild
-// reads empty cells, never overflows): truncation of a shifted positive
-// value, which compiles to one conversion where std::floor without SSE4.1
-// is a dozen instructions, and this runs per point and rotation.
-inline int cell_floor(double v) {
-  constexpr double kShift = 1073741824.0;  // 2^30
-  return static_cast<int>(static_cast<long long>(std::clamp(v, -1e9, 1e9) + kShift) - 1073741824LL);
-}
+using slam_detail::cell_floor;
 
 // Exhaustive search: for each rotation, integer cell offsets in a square.
 // Keeps the `keep` best candidates.
@@ -210,6 +205,21 @@ MatchResult match_scan_wide(const SubmapField& fine, const SubmapField& coarse,
   }
   if (best.score < 0) return none;
   MatchResult m = refine(fine, points, best.pose, prediction, prior_info, 10);
+  m.score = mean_likelihood(fine, points, m.pose);
+  return m;
+}
+
+MatchResult match_scan_global(const SubmapField& fine, const PrecomputedField& precomputed,
+                              const std::vector<Eigen::Vector2d>& points, const hal::Pose2& prediction,
+                              const SearchWindow& window, double min_score) {
+  MatchResult none;
+  none.pose = prediction;
+  if (points.size() < 10 || fine.width() == 0) return none;
+  SearchWindow w = window;
+  if (!(w.angular_step_rad > 0)) w.angular_step_rad = angular_step(points, fine.resolution_m());
+  const BranchAndBoundResult b = branch_and_bound(precomputed, points, prediction, w, min_score);
+  if (!b.found) return none;
+  MatchResult m = refine(fine, points, b.pose, b.pose, Eigen::Vector3d::Zero(), 10);
   m.score = mean_likelihood(fine, points, m.pose);
   return m;
 }

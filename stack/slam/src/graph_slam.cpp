@@ -267,7 +267,7 @@ std::size_t GraphSlam::submap_bytes() const {
   std::size_t bytes = 0;
   for (const auto& sm : submaps_)
     bytes += (sm->grid ? sm->grid->memory_bytes() : 0) + (sm->fine ? sm->fine->memory_bytes() : 0) +
-             (sm->coarse ? sm->coarse->memory_bytes() : 0);
+             (sm->coarse ? sm->coarse->memory_bytes() : 0) + (sm->precomputed ? sm->precomputed->memory_bytes() : 0);
   return bytes;
 }
 
@@ -305,6 +305,9 @@ void GraphSlam::try_loop_closure(int node, const std::vector<Eigen::Vector2d>& p
     ++stats_.loop_closures;
     pending_loop_ = true;
   }
+  if (options_.global_loop_closure && (node / std::max(1, options_.loop_every_keyframes)) %
+                                              std::max(1, options_.global_every_keyframes) == 0)
+    try_global_loop_closure(node, pts);
 }
 
 void GraphSlam::optimize() {

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "aimbot/stack/branch_and_bound.hpp"
 #include "aimbot/stack/graph_slam.hpp"
 #include "aimbot/stack/probability_grid.hpp"
 #include "aimbot/stack/submap_field.hpp"
@@ -33,6 +34,7 @@ struct GraphSlam::Submap {
   std::vector<int> nodes;
   Eigen::Vector2d centre_sum = Eigen::Vector2d::Zero();  // of node positions in the anchor frame
   std::unique_ptr<SubmapField> fine, coarse;
+  std::unique_ptr<PrecomputedField> precomputed;  // for wide searches, built when first needed
   bool dirty = true;
   explicit Submap(double res) : grid(std::make_unique<ProbabilityGrid>(res)) {}
   // Fine and max-pooled fields, rebuilt after the grid changed.

@@ -61,4 +61,14 @@ MatchResult match_scan_wide(const SubmapField& fine, const SubmapField& coarse,
                             double rotation_weight = 0.0,
                             const Eigen::Vector3d& prior_info = Eigen::Vector3d::Zero());
 
+class PrecomputedField;
+
+// Loop-closure search over a window of metres: the exact best lattice pose by
+// branch and bound on `precomputed` (built from `fine`, branch_and_bound.hpp)
+// at the finest rotation step, then refinement on `fine`. Not ok when no pose
+// scores `min_score` on the lattice.
+MatchResult match_scan_global(const SubmapField& fine, const PrecomputedField& precomputed,
+                              const std::vector<Eigen::Vector2d>& points, const hal::Pose2& prediction,
+                              const SearchWindow& window, double min_score);
+
 }  // namespace aimbot::stack

@@ -9,6 +9,8 @@
 //  - loop closure: keyframes are searched in finished submaps nearby over a
 //    wide window (coarse max-pooled field, then fine), accepted above a score
 //    and added with a Huber kernel; the graph is optimized (pose_graph.hpp);
+//  - after long loops, also where the drift since could have put the robot:
+//    metres away, exactly, by branch and bound, kept when two in a row agree;
 //  - the map is a log-odds grid of all scans at their optimized poses.
 // Frames: poses are T_map_base; the map frame is the first scan's base pose.
 // The laser's mount pose in base is given per scan. Nothing here sees ground
@@ -21,6 +23,7 @@
 #include <vector>
 
 #include "aimbot/hal/types.hpp"
+#include "aimbot/stack/branch_and_bound.hpp"
 #include "aimbot/stack/correlative_matcher.hpp"
 #include "aimbot/stack/pose_graph.hpp"
 #include "aimbot/stack/probability_grid.hpp"
@@ -68,6 +71,25 @@ struct GraphSlamOptions {
   double loop_max_correction_rad = 1e9;
   double loop_min_conditioning = 0.0;  // off: on the corridor loop it removed needed closures
   int loop_min_node_gap = 1;  // keyframes between a submap's last node and the query
+  // Revisits after long loops (a hospital's corridors): there the estimate
+  // may be off by more than loop_window. At every `global_every_keyframes`-th
+  // loop search, finished submaps are also searched where the drift could have
+  // put them: over +- r, r = global_drift_per_m x the path length from the
+  // submap to the node through the pose graph (capped at
+  // global_max_window_m), those whose r exceeds loop_window and whose centre
+  // lies within loop_search_radius_m + r; exactly, by branch and bound
+  // (branch_and_bound.hpp). Corridors repeat: the best match, if it scores
+  // global_min_score, becomes a closure only once the next such search's best
+  // agrees with it after the motion between them (global_agreement_m, _rad);
+  // a match that slides along a corridor moves with the robot and does not.
+  // The defaults were chosen on the Freiburg hospital log (README).
+  bool global_loop_closure = true;
+  int global_every_keyframes = 10;
+  double global_drift_per_m = 0.1;
+  double global_max_window_m = 25.0;
+  double global_min_score = 0.35;
+  double global_agreement_m = 0.3, global_agreement_rad = 0.05;
+  int global_cached_fields = 24;  // submaps whose precomputed levels are kept
   int optimize_every_keyframes = 10;  // after a new loop edge
   double map_resolution_m = 0.05;
   // Lost and found (a kidnapping, a map the scans no longer fit): after
@@ -112,12 +134,16 @@ struct GraphSlamOptions {
 struct GraphSlamStats {
   std::size_t scans = 0, skipped_scans = 0, keyframes = 0, submaps = 0;
   std::size_t local_fallbacks = 0, loop_searches = 0, loop_closures = 0, loop_rejected = 0, optimizations = 0;
+  // Wide searches (one per submap searched), searches' best matches, and
+  // pairs that agreed (each adds two edges to loop_closures).
+  std::size_t global_searches = 0, global_matches = 0, global_closures = 0;
   std::size_t optimize_iterations = 0;  // Levenberg-Marquardt iterations over all optimizations
   std::size_t grid_refused = 0;  // keyframe insertions a submap refused (a pose gone wild)
   std::size_t lost_events = 0, lost_scans = 0, relocalize_searches = 0, relocalizations = 0;
   // Where the time goes (s, steady clock): building matching fields, the
   // front end's scan-to-submap matches, loop-closure searches, optimizations.
   double field_build_s = 0.0, local_match_s = 0.0, loop_search_s = 0.0, optimize_s = 0.0, relocalize_s = 0.0;
+  double global_search_s = 0.0;  // part of loop_search_s
   ScanGraphStats scan_graph;  // zero when refine_scan_graph is off
 };
 
@@ -169,6 +195,18 @@ class GraphSlam {
   hal::Pose2 scan_pose(std::size_t k) const;
   void add_keyframe(ScanRecord& record, const hal::Pose2& T_map_scan, const MatchResult& local, int matched_submap);
   void try_loop_closure(int node, const std::vector<Eigen::Vector2d>& points_base);
+  // The wide search after long loops (GraphSlamOptions::global_*).
+  void try_global_loop_closure(int node, const std::vector<Eigen::Vector2d>& points);
+  // Path length (m) through the pose graph from `node` to every node.
+  std::vector<double> graph_distances(int node) const;
+  const PrecomputedField& precomputed(int submap);
+  struct GlobalMatch {
+    int node = -1, anchor = -1;
+    MatchResult match;       // node in the anchor's frame
+    hal::Pose2 T_map_node;   // where the match puts the node
+  };
+  std::optional<GlobalMatch> pending_global_;
+  std::vector<int> precomputed_lru_;  // submaps with precomputed levels, oldest use first
   struct Relocalization {
     int submap = -1;
     MatchResult match;       // in the submap's anchor frame
