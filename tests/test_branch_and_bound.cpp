@@ -1,7 +1,8 @@
 // Branch-and-bound correlative search: the maximum it finds is the exhaustive
 // search's over the same lattice (exactly, on the same quantized field), at a
 // fraction of the candidates; a pose metres from the prediction is recovered;
-// a scan that fits nowhere is reported as not found.
+// a scan that fits nowhere is reported as not found; a field too large to
+// precompute is left empty.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -119,6 +120,22 @@ TEST(BranchAndBound, AScanThatFitsNowhereIsNotFound) {
   const PrecomputedField empty(SubmapField(ProbabilityGrid(0.05), 0.05), 7);
   EXPECT_FALSE(branch_and_bound(empty, circle, {0, 0, 0}, {1.0, 0.1, 0.01}, 0.1).found);
   EXPECT_FALSE(branch_and_bound(pre, circle, {0, 0, 0}, {1.0, 0.1, 0.0}, 0.1).found);
+}
+
+TEST(BranchAndBound, AFieldTooLargeToPrecomputeIsLeftEmpty) {
+  // One wall 4 m off and one return 400 m away: a submap 400 m across, as a
+  // pose gone wild makes. Its levels would take 8 x 33 MB; none is built.
+  ProbabilityGrid g(0.05);
+  std::vector<Eigen::Vector2d> hits;
+  for (int i = -20; i <= 20; ++i) hits.emplace_back(4.0, 0.1 * i);
+  hits.emplace_back(300.0, 270.0);
+  g.insert(Eigen::Vector2d::Zero(), hits);
+  const SubmapField fine(g, 0.05);
+  ASSERT_GT(static_cast<long long>(fine.width()) * fine.height(), PrecomputedField::kMaxCells);
+  const PrecomputedField pre(fine, 8);
+  EXPECT_EQ(pre.levels(), 0);
+  EXPECT_EQ(pre.memory_bytes(), 0u);
+  EXPECT_FALSE(branch_and_bound(pre, hits, {0, 0, 0}, {1.0, 0.1, 0.01}, 0.1).found);
 }
 
 }  // namespace

@@ -11,7 +11,9 @@ namespace aimbot::stack {
 
 PrecomputedField::PrecomputedField(const SubmapField& fine, int levels) : resolution_m_(fine.resolution_m()) {
   levels = std::max(1, levels);
-  if (fine.width() <= 0 || fine.height() <= 0) return;
+  if (fine.width() <= 0 || fine.height() <= 0 ||
+      static_cast<long long>(fine.width()) * static_cast<long long>(fine.height()) > kMaxCells)
+    return;
   // The field row by row (accumulate_row skips absent tiles), quantized;
   // then only the box of non-zero cells is kept: the field is 0 over most of
   // a submap's swept area, and the levels are dense.

@@ -30,7 +30,10 @@ class PrecomputedField {
  public:
   // `levels` >= 1; level 0 is the field itself. Dense over the box of the
   // field's non-zero cells (grown by 2^(levels-1) - 1 cells towards -x, -y,
-  // where level bounds still reach cells of the box).
+  // where level bounds still reach cells of the box). A field over more than
+  // kMaxCells (a submap 200 m across at 5 cm: a pose gone wild) is left
+  // empty, levels() 0, and searches in it find nothing: memory stays bounded.
+  static constexpr long long kMaxCells = 1LL << 24;
   PrecomputedField(const SubmapField& fine, int levels);
 
   int levels() const { return static_cast<int>(grids_.size()); }
