@@ -10,35 +10,26 @@
 #include "aimbot/stack/branch_and_bound.hpp"
 #include "aimbot/stack/correlative_matcher.hpp"
 #include "aimbot/stack/pose_graph.hpp"
+#include "segment_world.hpp"
 
 namespace aimbot::stack {
 namespace {
 
-struct Seg {
-  Eigen::Vector2d a, b;
-};
+using test::Segment;
 
 // A 12 x 8 m room with two boxes, seen from `sensor` every 0.5 degrees
 // (first hit within 12 m), in the sensor frame.
 std::vector<Eigen::Vector2d> scan_of(const hal::Pose2& sensor) {
-  const std::vector<Seg> segs = {{{-6, -4}, {6, -4}},    {{6, -4}, {6, 4}},      {{6, 4}, {-6, 4}},
-                                 {{-6, 4}, {-6, -4}},    {{1, 0.5}, {2.6, 0.5}}, {{2.6, 0.5}, {2.6, 1.2}},
-                                 {{2.6, 1.2}, {1, 1.2}}, {{1, 1.2}, {1, 0.5}},   {{-4, -2}, {-3, -1}}};
+  const std::vector<Segment> segs = {{{-6, -4}, {6, -4}},    {{6, -4}, {6, 4}},      {{6, 4}, {-6, 4}},
+                                     {{-6, 4}, {-6, -4}},    {{1, 0.5}, {2.6, 0.5}}, {{2.6, 0.5}, {2.6, 1.2}},
+                                     {{2.6, 1.2}, {1, 1.2}}, {{1, 1.2}, {1, 0.5}},   {{-4, -2}, {-3, -1}}};
   std::vector<Eigen::Vector2d> pts;
   const Eigen::Vector2d o(sensor.x_m, sensor.y_m);
   const double c = std::cos(sensor.yaw_rad), s = std::sin(sensor.yaw_rad);
   for (int i = 0; i < 720; ++i) {
     const double a = sensor.yaw_rad + i * M_PI / 360.0;
     const Eigen::Vector2d d(std::cos(a), std::sin(a));
-    double best = 12.0;
-    for (const Seg& g : segs) {
-      const Eigen::Vector2d e = g.b - g.a, r = g.a - o;
-      const double den = d.x() * (-e.y()) + d.y() * e.x();
-      if (std::abs(den) < 1e-12) continue;
-      const double t = (r.x() * (-e.y()) + r.y() * e.x()) / den;
-      const double u = (d.x() * r.y() - d.y() * r.x()) / den;
-      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
-    }
+    const double best = test::first_hit(segs, o, d);
     if (best < 12.0) {
       const Eigen::Vector2d w = best * d;
       pts.emplace_back(c * w.x() + s * w.y(), -s * w.x() + c * w.y());

@@ -15,22 +15,22 @@ namespace {
 using aimbot::hal::Pose2;
 using aimbot::stack::GraphSlam;
 using aimbot::stack::GraphSlamOptions;
+using aimbot::test::add_box;
 using aimbot::test::Segment;
 
 // A ring of 3 m corridors around a 34 x 18 m block (outer 40 x 24 m), with
 // boxes against the walls at irregular places so that no two stretches look alike.
 std::vector<Segment> ring() {
   std::vector<Segment> w;
-  auto box = [&](double x0, double y0, double x1, double y1) { aimbot::test::add_box(w, x0, y0, x1, y1); };
-  box(0, 0, 40, 24);
-  box(3, 3, 37, 21);
+  add_box(w, 0, 0, 40, 24);
+  add_box(w, 3, 3, 37, 21);
   // Boxes of 1.2 x 0.8 m against the walls (long side along the corridor).
   for (const auto& [x, y] : std::vector<std::pair<double, double>>{
            {4.5, 0.0}, {9.0, 2.2}, {15.5, 0.0}, {23.0, 2.2}, {31.0, 0.0}, {33.0, 23.2}, {26.5, 21.0}, {18.0, 23.2}, {10.0, 21.0}})
-    box(x, y, x + 1.2, y + 0.8);
+    add_box(w, x, y, x + 1.2, y + 0.8);
   for (const auto& [x, y] : std::vector<std::pair<double, double>>{
            {39.2, 6.0}, {37.0, 11.5}, {39.2, 17.0}, {0.0, 19.0}, {2.2, 13.0}, {0.0, 7.5}})
-    box(x, y, x + 0.8, y + 1.2);
+    add_box(w, x, y, x + 0.8, y + 1.2);
   return w;
 }
 

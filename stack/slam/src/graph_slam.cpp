@@ -278,7 +278,7 @@ void GraphSlam::try_loop_closure(int node, const std::vector<Eigen::Vector2d>& p
     Submap& sm = *smp;
     if (!sm.finished || sm.nodes.empty()) continue;
     const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
-    const Eigen::Vector2d centre = apply(T_map_anchor, sm.centre_sum / static_cast<double>(sm.nodes.size()));
+    const Eigen::Vector2d centre = apply(T_map_anchor, sm.centre());
     if ((centre - Eigen::Vector2d(T_map_node.x_m, T_map_node.y_m)).norm() > options_.loop_search_radius_m) continue;
     // Submaps just behind the robot are already tied in by the front end.
     if (node - sm.nodes.back() < options_.loop_min_node_gap) continue;

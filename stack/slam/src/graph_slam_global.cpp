@@ -69,14 +69,13 @@ void GraphSlam::try_global_loop_closure(int node, const std::vector<Eigen::Vecto
   std::optional<GlobalMatch> best;
   for (std::size_t k = 0; k < submaps_.size(); ++k) {
     Submap& sm = *submaps_[k];
-    if (!sm.finished || sm.nodes.empty() || !sm.fine) continue;
+    if (!sm.finished || sm.nodes.empty()) continue;  // finished: its fields are built
     double d = std::numeric_limits<double>::infinity();
     for (int i : sm.nodes) d = std::min(d, dist[static_cast<std::size_t>(i)]);
     const double r = std::min(options_.global_max_window_m, options_.global_drift_per_m * d);
     if (r <= options_.loop_window.linear_m) continue;  // the narrow search covers it
     const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
-    const Eigen::Vector2d centre =
-        graph_slam_detail::apply(T_map_anchor, sm.centre_sum / static_cast<double>(sm.nodes.size()));
+    const Eigen::Vector2d centre = graph_slam_detail::apply(T_map_anchor, sm.centre());
     if ((centre - Eigen::Vector2d(T_map_node.x_m, T_map_node.y_m)).norm() > options_.loop_search_radius_m + r) continue;
     ++stats_.global_searches;
     const SearchWindow window{r, options_.loop_window.angular_rad, 0.0};
@@ -91,14 +90,14 @@ void GraphSlam::try_global_loop_closure(int node, const std::vector<Eigen::Vecto
   if (best) ++stats_.global_matches;
   // Corridors repeat: a wide match stands only when the next wide search's
   // best puts the robot where the first one did, moved by the motion since.
-  if (best && pending_global_ && pending_global_->node != node) {
+  if (best && pending_global_) {  // one wide search per node: the pending one is older
     const GlobalMatch& first = *pending_global_;
     const hal::Pose2 expected = compose(first.T_map_node, between(node_pose(first.node), T_map_node));
     const hal::Pose2 diff = between(expected, best->T_map_node);
     if (std::hypot(diff.x_m, diff.y_m) <= options_.global_agreement_m &&
         std::abs(diff.yaw_rad) <= options_.global_agreement_rad) {
-      for (const GlobalMatch* g : {&first, static_cast<const GlobalMatch*>(&*best)})
-        graph_.add_edge({g->anchor, g->node, g->match.pose, g->match.information, true});
+      graph_.add_edge({first.anchor, first.node, first.match.pose, first.match.information, true});
+      graph_.add_edge({best->anchor, best->node, best->match.pose, best->match.information, true});
       stats_.loop_closures += 2;
       ++stats_.global_closures;
       pending_loop_ = true;

@@ -68,7 +68,7 @@ std::optional<GraphSlam::Relocalization> GraphSlam::search_everywhere(const std:
     const hal::Pose2 T_map_anchor = node_pose(sm.anchor);
     // Around where the submap's scans were taken, every heading: dead
     // reckoning after a jump says nothing about where the robot is.
-    const Eigen::Vector2d centre = sm.centre_sum / static_cast<double>(sm.nodes.size());
+    const Eigen::Vector2d centre = sm.centre();
     const hal::Pose2 guess{centre.x(), centre.y(), between(T_map_anchor, predicted).yaw_rad};
     ++stats_.relocalize_searches;
     const MatchResult m = match_scan_wide(*sm.fine, *sm.coarse, points, guess, options_.relocalize_window,

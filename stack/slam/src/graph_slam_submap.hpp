@@ -37,6 +37,8 @@ struct GraphSlam::Submap {
   std::unique_ptr<PrecomputedField> precomputed;  // for wide searches, built when first needed
   bool dirty = true;
   explicit Submap(double res) : grid(std::make_unique<ProbabilityGrid>(res)) {}
+  // Mean of its nodes' positions, in the anchor frame (nodes not empty).
+  Eigen::Vector2d centre() const { return centre_sum / static_cast<double>(nodes.size()); }
   // Fine and max-pooled fields, rebuilt after the grid changed.
   void update_fields(double sigma) {
     if (!dirty && fine) return;

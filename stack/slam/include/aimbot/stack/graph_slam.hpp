@@ -23,7 +23,6 @@
 #include <vector>
 
 #include "aimbot/hal/types.hpp"
-#include "aimbot/stack/branch_and_bound.hpp"
 #include "aimbot/stack/correlative_matcher.hpp"
 #include "aimbot/stack/pose_graph.hpp"
 #include "aimbot/stack/probability_grid.hpp"
